@@ -1,0 +1,144 @@
+"""Whole-body inverse kinematics with PlaCo's KinematicsSolver.
+
+Targets: whole-body CoM position, both sole poses (hard constraints), trunk orientation
+and a weak posture regularisation towards the reference posture. Each :meth:`WholeBodyIK.solve`
+call runs ``update_kinematics()`` then ``solve(True)`` (one QP step of differential IK,
+applied to PlaCo's state); call it once per control step at 1 kHz for slowly varying
+targets, or with ``iterations > 1`` to converge on a static target (the half-sitting posture).
+
+PlaCo orders joints like pinocchio here, but configurations are still exchanged with
+:class:`~wholebody.body.model.RobotModel` by joint NAME (:attr:`WholeBodyIK._placo_q_index`).
+"""
+
+from __future__ import annotations
+
+from typing import TYPE_CHECKING, Any
+
+import numpy as np
+
+from ..exceptions import DependencyError, RobotModelError
+from .assets import placo_urdf_path
+
+if TYPE_CHECKING:
+    from .model import RobotModel
+
+
+def _placo() -> Any:
+    try:
+        import placo
+    except ImportError as exc:  # pragma: no cover
+        raise DependencyError("PlaCo is required for the whole-body IK: pip install placo==0.10.2") from exc
+    return placo
+
+
+class WholeBodyIK:
+    """PlaCo KinematicsSolver with CoM, sole and trunk-orientation tasks.
+
+    Args:
+        model: the robot description.
+        q_init: initial pinocchio configuration (default: the SRDF reference posture).
+        com_weight, trunk_weight, posture_weight: soft-task weights.
+    """
+
+    def __init__(self, model: "RobotModel", q_init: np.ndarray | None = None, *,
+                 com_weight: float = 1.0, trunk_weight: float = 1.0, posture_weight: float = 1e-3) -> None:
+        placo = _placo()
+        self.model = model
+        self.robot = placo.RobotWrapper(str(placo_urdf_path(model.assets)), placo.Flags.ignore_collisions)
+        placo_names = list(self.robot.joint_names())
+        if sorted(placo_names) != sorted(model.joint_names):
+            raise RobotModelError("PlaCo and pinocchio see different joints")
+        self._placo_q_index = np.array([self.robot.get_joint_offset(n) for n in model.joint_names])
+        self._pin_q_index = np.array([model.q_index[n] for n in model.joint_names])
+        self.solver = placo.KinematicsSolver(self.robot)
+        self.solver.mask_fbase(False)
+        self.solver.enable_joint_limits(True)
+        self.solver.enable_velocity_limits(False)
+        q0 = model.q_reference if q_init is None else np.asarray(q_init, dtype=float)
+        self.set_configuration(q0)
+        eye = np.eye(4)
+        self.left_task = self.solver.add_frame_task(model.sole_frames["left"], model.sole_pose(q0, "left"))
+        self.left_task.configure("left_sole", "hard", 1.0, 1.0)
+        self.right_task = self.solver.add_frame_task(model.sole_frames["right"], model.sole_pose(q0, "right"))
+        self.right_task.configure("right_sole", "hard", 1.0, 1.0)
+        self.com_task = self.solver.add_com_task(model.com(q0))
+        self.com_task.configure("com", "soft", com_weight)
+        self.trunk_task = self.solver.add_orientation_task(model.trunk_frame, eye[:3, :3])
+        self.trunk_task.configure("trunk", "soft", trunk_weight)
+        self.posture_task = self.solver.add_joints_task()
+        self.posture_task.set_joints(model.joints_to_dict(model.q_reference))
+        self.posture_task.configure("posture", "soft", posture_weight)
+
+    def set_configuration(self, q_pin: np.ndarray) -> None:
+        """Set PlaCo's state from a pinocchio configuration (mapped by joint name)."""
+        q = np.array(self.robot.state.q, dtype=float)
+        q[:7] = q_pin[:7]
+        q[self._placo_q_index] = q_pin[self._pin_q_index]
+        self.robot.state.q = q
+        self.robot.update_kinematics()
+
+    def configuration(self) -> np.ndarray:
+        """PlaCo's current state as a pinocchio configuration."""
+        qp = np.array(self.robot.state.q, dtype=float)
+        out = np.empty(self.model.nq)
+        out[:7] = qp[:7]
+        out[self._pin_q_index] = qp[self._placo_q_index]
+        return out
+
+    def set_targets(self, *, com_in_world_m: np.ndarray | None = None,
+                    left_sole_in_world: np.ndarray | None = None,
+                    right_sole_in_world: np.ndarray | None = None,
+                    trunk_rotation_in_world: np.ndarray | None = None) -> None:
+        """Update any subset of the task targets (4x4 poses, 3x3 rotation)."""
+        if com_in_world_m is not None:
+            self.com_task.target_world = np.asarray(com_in_world_m, dtype=float)
+        if left_sole_in_world is not None:
+            self.left_task.T_world_frame = np.asarray(left_sole_in_world, dtype=float)
+        if right_sole_in_world is not None:
+            self.right_task.T_world_frame = np.asarray(right_sole_in_world, dtype=float)
+        if trunk_rotation_in_world is not None:
+            self.trunk_task.R_world_frame = np.asarray(trunk_rotation_in_world, dtype=float)
+
+    def solve(self, iterations: int = 1) -> np.ndarray:
+        """Run ``iterations`` IK steps (``update_kinematics()`` before each ``solve``);
+        return the joint configuration in pinocchio order."""
+        for _ in range(iterations):
+            self.robot.update_kinematics()
+            self.solver.solve(True)
+        self.robot.update_kinematics()
+        return self.configuration()
+
+
+def half_sitting_configuration(model: "RobotModel", iterations: int = 200) -> np.ndarray:
+    """SRDF half-sitting refined so the CoM is above the middle of the feet.
+
+    Soles are held flat, symmetric about the base's sagittal plane at their SRDF spacing, on
+    the ground; CoM height kept from the SRDF posture; trunk upright. Returns a pinocchio
+    configuration with the feet resting on z = 0.
+    """
+    q0 = model.q_reference
+    ik = WholeBodyIK(model, q0)
+    soles = {}
+    for side in ("left", "right"):
+        T = model.sole_pose(q0, side)
+        target = np.eye(4)
+        target[:3, 3] = [0.0, T[1, 3], model.feet[side].sole_height_above_ground_m]
+        soles[side] = target
+    y_mid = 0.5 * (soles["left"][1, 3] + soles["right"][1, 3])
+    for side in soles:
+        soles[side][1, 3] -= y_mid
+    # centre of the support: middle of the foot rectangles
+    center = 0.5 * sum(
+        soles[s][:3, :3] @ model.feet[s].center_in_sole_m + soles[s][:3, 3] for s in soles
+    )
+    com0 = model.com(q0)
+    q_shift = np.array(q0)
+    q_shift[0] -= model.support_center(q0)[0]
+    q_shift[1] -= model.support_center(q0)[1]
+    ik.set_configuration(q_shift)
+    ik.set_targets(com_in_world_m=np.array([center[0], center[1], com0[2]]),
+                   left_sole_in_world=soles["left"], right_sole_in_world=soles["right"],
+                   trunk_rotation_in_world=np.eye(3))
+    q = ik.solve(iterations)
+    q[3:7] /= np.linalg.norm(q[3:7])
+    return model.place_on_ground(q)
