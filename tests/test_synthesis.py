@@ -143,3 +143,22 @@ def test_sdp_optimum_matches_independent_minimization(mass, h, dt, sigma):
     # Same optimal energy-to-peak gain within 1e-5 relative; SDP never worse than the local search.
     assert res.certificate.gain == pytest.approx(best.fun, rel=1e-5)
     assert res.certificate.gain <= best.fun * (1 + 1e-6)
+
+
+def test_worst_case_attains_sigma(params, lipm):
+    from wholebody.lipm import simulate_error
+    from wholebody.synthesis import worst_case_disturbance, worst_case_peak
+    for axis in "xy":
+        r = synthesize_robust(params, axis)
+        w = worst_case_disturbance(r.K, lipm, r.gamma_certified)
+        assert np.linalg.norm(w) == pytest.approx(r.gamma_certified, rel=1e-12)
+        _, z = simulate_error(lipm, r.K, w)
+        assert int(np.argmax(np.abs(z))) == w.size          # peak just after the last sample
+        assert np.max(np.abs(z)) == pytest.approx(r.sigma_m, rel=5e-3)
+        assert worst_case_peak(r.K, lipm, r.gamma_certified) == pytest.approx(np.max(np.abs(z)), rel=1e-9)
+        _, z_big = simulate_error(lipm, r.K, 1.05 * w)
+        assert np.max(np.abs(z_big)) > 1.04 * r.sigma_m
+    with pytest.raises(ParameterError, match=r"^energy_l2: must be a finite non-negative number"):
+        worst_case_disturbance(r.K, lipm, -1.0)
+    with pytest.raises(CertificateError, match="not Schur stable"):
+        worst_case_disturbance([0.5, 0.1], lipm, 1.0)
