@@ -1,0 +1,351 @@
+"""Run a campaign's cases on a local process pool or an existing Dask cluster.
+
+* Local (default): :class:`concurrent.futures.ProcessPoolExecutor` with N workers. Each worker
+  process runs :func:`warm_up` once in its initializer (imports the runner, loads the robot
+  models the campaign uses -- :func:`wholebody.body.load_robot_model` is a per-process cache) and
+  ignores SIGINT, so Ctrl-C reaches only the driver. At most ``2 N`` cases are in flight.
+* Dask (``scheduler="tcp://host:port"``): a :class:`dask.distributed.Client` on an existing
+  cluster; a worker plugin runs the same :func:`warm_up` on every worker; Dask's own scheduler
+  places the cases and re-runs a case whose worker died (a case that kills its worker repeatedly
+  comes back as ``KilledWorker`` and is stored as an error row).
+
+Whatever the backend, the driver process writes each finished case (or burst of cases that
+finished together) to the :class:`~.store.ResultStore` immediately, so an interruption loses
+no finished case; a rerun skips the stored case ids. A case that raises is stored with status
+``error`` and the exception's type and message; the campaign goes on. A dead local worker
+(killed, segfault) breaks the pool: the pool is restarted and the cases that were in flight are
+retried; a case in flight at two crashes is stored as an error.
+"""
+
+from __future__ import annotations
+
+import json
+import os
+import signal
+import socket
+import time
+import traceback
+from concurrent.futures import FIRST_COMPLETED, ProcessPoolExecutor, wait
+from concurrent.futures.process import BrokenProcessPool
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any, Callable, Iterable
+
+from ..exceptions import DependencyError, ParameterError
+from .case import Case, validate_scenario
+from .spec import CampaignSpec
+from .store import ResultStore, grid_column_type
+
+MAX_CRASHES_PER_CASE = 2
+"""A case in flight at this many local pool crashes is stored as an error."""
+
+
+@dataclass(frozen=True)
+class CaseOutcome:
+    """What a worker sends back for one case (plain data, picklable)."""
+
+    case_id: str
+    status: str
+    error: str | None
+    summary: dict[str, Any] | None
+    wall_time_s: float
+    worker: str
+
+
+@dataclass(frozen=True)
+class SweepReport:
+    """Counts of one campaign invocation.
+
+    Attributes:
+        total: cases in the campaign.
+        skipped: cases already stored before this run (not rerun).
+        ok, errors: cases run in this invocation, by status.
+        not_run: cases neither stored before nor run now (interrupted).
+        wall_time_s: wall time of the invocation [s].
+        out_dir: the output directory.
+    """
+
+    total: int
+    skipped: int
+    ok: int
+    errors: int
+    not_run: int
+    wall_time_s: float
+    out_dir: Path
+
+    @property
+    def ran(self) -> int:
+        return self.ok + self.errors
+
+
+# --------------------------------------------------------------------------------- worker side
+_WARM: dict[str, float] = {}
+"""Per-process record of what :func:`warm_up` loaded and how long it took [s]."""
+
+
+def warm_up(robots: Iterable[str] = ()) -> dict[str, float]:
+    """Load once per process what every case needs: the runner module and the robot models.
+
+    Returns the seconds each step took (0 when already loaded in this process).
+    """
+    timings: dict[str, float] = {}
+    t0 = time.perf_counter()
+    from ..scenario import runner  # noqa: F401  (imports pybullet, placo, pinocchio as needed)
+
+    timings["import_runner_s"] = time.perf_counter() - t0
+    for robot in robots:
+        key = f"load_model_{robot}_s"
+        if key in _WARM:
+            timings[key] = 0.0
+            continue
+        t0 = time.perf_counter()
+        preload = getattr(runner, "preload_robot", None)
+        if preload is not None:
+            preload(robot)
+        elif robot != "paper":
+            from ..body import load_robot_model
+
+            load_robot_model(robot)
+        timings[key] = _WARM[key] = time.perf_counter() - t0
+    return timings
+
+
+def _pool_initializer(robots: tuple[str, ...]) -> None:
+    signal.signal(signal.SIGINT, signal.SIG_IGN)  # Ctrl-C is the driver's business
+    try:
+        warm_up(robots)
+    except Exception:  # a failing warm-up resurfaces, per case, as an error row
+        pass
+
+
+def default_runner(scenario: Any) -> Any:
+    from ..scenario.runner import run_scenario
+
+    return run_scenario(scenario)
+
+
+def run_case(case_id: str, scenario: dict[str, Any],
+             runner: Callable[[Any], Any] | None = None) -> CaseOutcome:
+    """Run one case in the current process; never raises (errors become an error outcome)."""
+    worker = f"{socket.gethostname()}:{os.getpid()}"
+    t0 = time.perf_counter()
+    try:
+        model = validate_scenario(scenario)
+        result = (runner or default_runner)(model)
+        summary = _jsonable(getattr(result, "summary", result))
+        if not isinstance(summary, dict):
+            raise TypeError(f"runner returned {type(result).__name__}, expected a RunResult with a summary dict")
+        return CaseOutcome(case_id, "ok", None, summary, time.perf_counter() - t0, worker)
+    except Exception as exc:  # noqa: BLE001 - a failing case is a result row, not a crash
+        message = f"{type(exc).__name__}: {exc}"
+        tb = traceback.extract_tb(exc.__traceback__)
+        if tb:
+            last = tb[-1]
+            message += f" [{Path(last.filename).name}:{last.lineno}]"
+        return CaseOutcome(case_id, "error", message, None, time.perf_counter() - t0, worker)
+
+
+def _jsonable(value: Any) -> Any:
+    return json.loads(json.dumps(value, default=_json_default, allow_nan=True))
+
+
+def _json_default(value: Any) -> Any:
+    if hasattr(value, "tolist"):
+        return value.tolist()
+    if hasattr(value, "item"):
+        return value.item()
+    raise TypeError(f"summary value of type {type(value).__name__} is not JSON-serializable")
+
+
+# --------------------------------------------------------------------------------- driver side
+def store_for(spec: CampaignSpec, out_dir: str | Path) -> ResultStore:
+    """The result store of ``spec`` in ``out_dir`` with its grid column types."""
+    types = {axis.path: grid_column_type(axis.column_values()) for axis in spec.grid}
+    return ResultStore(out_dir, types)
+
+
+def run_cases(
+    cases: list[Case],
+    store: ResultStore,
+    *,
+    workers: int = 1,
+    scheduler: str | None = None,
+    progress: Any = None,
+    retry_errors: bool = False,
+    runner: Callable[[Any], Any] | None = None,
+    compact: bool = True,
+) -> SweepReport:
+    """Run the cases not yet in ``store`` and append one row per finished case.
+
+    Args:
+        cases: the campaign's cases (:func:`.case.expand`).
+        store: where rows go (:func:`store_for`).
+        workers: local process pool size (ignored with ``scheduler``).
+        scheduler: address of an existing Dask scheduler, or a ``distributed.Client``.
+        progress: a tqdm-like object (``update(n)``, ``set_postfix_str``) or None.
+        retry_errors: also rerun cases stored with status error.
+        runner: ``runner(scenario) -> RunResult`` (default: the scenario runner); must be
+            picklable (a module-level function) for the process pool / Dask.
+        compact: merge the part files into one when every case is stored.
+    """
+    if isinstance(workers, bool) or not isinstance(workers, int) or workers < 1:
+        raise ParameterError("workers", f"must be an integer >= 1, got {workers!r}")
+    t_start = time.perf_counter()
+    done_ids = store.stored_ids(include_errors=not retry_errors)
+    todo = [c for c in cases if c.case_id not in done_ids]
+    skipped = len(cases) - len(todo)
+    counts = {"ok": 0, "error": 0}
+    by_id = {c.case_id: c for c in cases}
+    robots = tuple(sorted({str(c.scenario.get("robot", "")) for c in todo} - {""}))
+
+    def record(outcomes: list[CaseOutcome]) -> None:
+        rows = []
+        for out in outcomes:
+            case = by_id[out.case_id]
+            rows.append(store.make_row(
+                case_id=case.case_id, case_index=case.index, grid_values=case.grid_values,
+                status=out.status, error=out.error, wall_time_s=out.wall_time_s, worker=out.worker,
+                scenario=case.scenario, summary=out.summary))
+            counts[out.status] += 1
+        store.append(rows)
+        if progress is not None:
+            progress.update(len(outcomes))
+            if counts["error"]:
+                progress.set_postfix_str(f"errors={counts['error']}")
+
+    finished = False
+    try:
+        if todo:
+            if scheduler is not None:
+                _run_dask(todo, scheduler, robots, runner, record)
+            else:
+                _run_pool(todo, workers, robots, runner, record)
+        finished = True
+    finally:
+        ran = counts["ok"] + counts["error"]
+        report = SweepReport(total=len(cases), skipped=skipped, ok=counts["ok"], errors=counts["error"],
+                             not_run=len(todo) - ran, wall_time_s=time.perf_counter() - t_start,
+                             out_dir=store.out_dir)
+    if finished and compact and report.not_run == 0:
+        store.compact()
+    return report
+
+
+def _run_pool(todo: list[Case], workers: int, robots: tuple[str, ...],
+              runner: Callable[[Any], Any] | None,
+              record: Callable[[list[CaseOutcome]], None]) -> None:
+    queue = list(reversed(todo))  # pop() from the end keeps campaign order
+    crashes: dict[str, int] = {}
+    window = 2 * workers
+    while queue:
+        pool = ProcessPoolExecutor(max_workers=workers, initializer=_pool_initializer, initargs=(robots,))
+        in_flight: dict[Any, Case] = {}
+        broken = False
+        try:
+            while (queue or in_flight) and not broken:
+                while queue and len(in_flight) < window:
+                    case = queue.pop()
+                    in_flight[pool.submit(run_case, case.case_id, case.scenario, runner)] = case
+                done, _ = wait(in_flight, return_when=FIRST_COMPLETED)
+                outcomes = []
+                for fut in done:
+                    exc = fut.exception()
+                    if isinstance(exc, BrokenProcessPool):
+                        broken = True  # stays in in_flight: counted as a crash below
+                        continue
+                    case = in_flight.pop(fut)
+                    if exc is not None:  # e.g. an unpicklable result
+                        outcomes.append(CaseOutcome(case.case_id, "error", f"{type(exc).__name__}: {exc}",
+                                                    None, 0.0, "driver"))
+                    else:
+                        outcomes.append(fut.result())
+                if outcomes:
+                    record(outcomes)
+        except BaseException:
+            _terminate(pool)
+            raise
+        if not broken:
+            pool.shutdown(wait=True)
+            continue
+        # A worker died: every case still in flight may be the culprit.
+        _terminate(pool)
+        lost: list[CaseOutcome] = []
+        for case in in_flight.values():
+            crashes[case.case_id] = crashes.get(case.case_id, 0) + 1
+            if crashes[case.case_id] >= MAX_CRASHES_PER_CASE:
+                lost.append(CaseOutcome(case.case_id, "error",
+                                        f"WorkerDied: a worker process died while running this case "
+                                        f"({crashes[case.case_id]} times)", None, 0.0, "driver"))
+            else:
+                queue.append(case)
+        if lost:
+            record(lost)
+
+
+def _terminate(pool: ProcessPoolExecutor) -> None:
+    """Stop a pool now: cancel queued cases and terminate the worker processes."""
+    processes = list(getattr(pool, "_processes", {}).values())
+    pool.shutdown(wait=False, cancel_futures=True)
+    for proc in processes:
+        if proc.is_alive():
+            proc.terminate()
+    for proc in processes:
+        proc.join(timeout=5)
+
+
+def _run_dask(todo: list[Case], scheduler: Any, robots: tuple[str, ...],
+              runner: Callable[[Any], Any] | None,
+              record: Callable[[list[CaseOutcome]], None]) -> None:
+    try:
+        from distributed import Client, as_completed
+    except ImportError as exc:  # pragma: no cover
+        raise DependencyError("--scheduler needs dask.distributed: pip install 'dask[distributed]'") from exc
+    import uuid
+
+    own = not isinstance(scheduler, Client)
+    client = Client(scheduler) if own else scheduler
+    try:
+        client.register_plugin(_warm_up_plugin(robots), name="wholebody-warm-up")
+        token = uuid.uuid4().hex[:8]
+        by_key: dict[str, Case] = {}
+        futures = []
+        for case in todo:
+            key = f"wholebody-case-{case.case_id}-{token}"
+            futures.append(client.submit(run_case, case.case_id, case.scenario, runner, key=key, pure=False))
+            by_key[key] = case
+        for batch in as_completed(futures, with_results=False).batches():
+            outcomes = []
+            for fut in batch:
+                case = by_key[fut.key]
+                if fut.status == "finished":
+                    outcomes.append(fut.result())
+                else:  # KilledWorker (the case killed its worker repeatedly), cancelled, ...
+                    exc = fut.exception()
+                    outcomes.append(CaseOutcome(case.case_id, "error", f"{type(exc).__name__}: {exc}",
+                                                None, 0.0, "dask"))
+                fut.release()
+            record(outcomes)
+    except BaseException:
+        if own:
+            client.cancel(futures if "futures" in locals() else [])
+        raise
+    finally:
+        if own:
+            client.close()
+
+
+def _warm_up_plugin(robots: tuple[str, ...]) -> Any:
+    """A Dask worker plugin that runs :func:`warm_up` once per worker process."""
+    from distributed.diagnostics.plugin import WorkerPlugin
+
+    class WarmUp(WorkerPlugin):
+        def __init__(self, robots: tuple[str, ...]) -> None:
+            self.robots = robots
+
+        def setup(self, worker: Any) -> None:
+            try:
+                warm_up(self.robots)
+            except Exception:  # resurfaces per case as an error row
+                pass
+
+    return WarmUp(robots)
