@@ -1,0 +1,377 @@
+"""Run one scenario headless: ``run_scenario(scenario) -> RunResult``.
+
+Talos (``robot: talos``): the robot description (:mod:`wholebody.body.model`) is loaded
+once per process, the half-sitting posture is placed on the floor, PyBullet steps at 1 kHz
+(:mod:`wholebody.sim.backend`), and every step:
+
+1. the pushes of the scenario are applied (world frame, at the whole-body CoM measured at
+   the previous step, on the base link; or at a named link's centre of mass);
+2. physics steps; the sensors are read (:mod:`wholebody.sim.measure`): state, CoM, ZMP from
+   contact points and from the ankle F/T sensors, support polygon and margin;
+3. the fall detector is updated (a fall is a result: the run continues
+   ``stop_after_fall_s`` then stops and the time series are truncated there);
+4. the controller maps a :class:`~wholebody.control.interface.MeasuredState` to
+   :class:`~wholebody.control.interface.BodyTargets`; joint targets come from the targets
+   directly (rigid) or from the PlaCo IK (CoM, soles, trunk), and go to position control.
+
+``robot: paper`` is the LIPM-only run of the paper's robot: branch point
+:func:`run_paper_scenario` (filled by the closed-loop stage).
+"""
+
+from __future__ import annotations
+
+import math
+import time
+from dataclasses import dataclass
+from typing import Any
+
+import numpy as np
+
+from ..control.interface import BodyTargets, ControllerContext, MeasuredState
+from ..control.registry import make_controller
+from ..disturbances import (HalfSineProfile, Push, RectangleProfile, SampledProfile, energy_l2, impulse_ns,
+                            lipm_equivalent_scale, sample_profile, unit_shape_energy)
+from ..exceptions import ScenarioError
+from ..params import RobotParams
+from ..sim.support import MAX_VERTICES
+from .schema import PushSpec, Scenario, scenario_to_dict
+from .summary import build_summary
+
+SETTLE_S = 0.05
+"""Physics time simulated before t = 0 (not recorded) so the feet contacts are established."""
+
+STOP_AFTER_FALL_S = 0.5
+"""Seconds simulated after a detected fall before the run stops."""
+
+AXIS_INDEX = {"x": 0, "y": 1}
+
+
+@dataclass(frozen=True)
+class RunResult:
+    """Outcome of one run.
+
+    Attributes:
+        summary: the ``wholebody run --json`` object (plain JSON types).
+        timeseries: channels of N samples at dt = 1 ms (names in docs/INTERFACES / below).
+        metadata: joint names (pinocchio order), URDF path, dt_s, foot sizes, robot params...
+        fell: whether a fall was detected.
+    """
+
+    summary: dict
+    timeseries: dict
+    metadata: dict
+    fell: bool
+
+
+@dataclass(frozen=True)
+class ResolvedPush:
+    """A scenario push turned into a force profile, its 1 ms samples and its description."""
+
+    index: int
+    spec: PushSpec
+    push: Push
+    samples_n: np.ndarray        # (N, 3) force applied during each step
+    energy_target_l2: float | None  # for energy pushes: E * gamma_certified (LIPM-equivalent)
+    gamma_certified: float | None
+
+
+def run_scenario(scenario: Scenario, *, progress: bool = False, **options: Any) -> RunResult:
+    """Run ``scenario`` headless and measure it (see module docstring)."""
+    if scenario.robot == "paper":
+        return run_paper_scenario(scenario, progress=progress, **options)
+    if scenario.robot == "talos":
+        return run_talos_scenario(scenario, progress=progress, **options)
+    raise ScenarioError("robot", f"unknown robot {scenario.robot!r}")  # pragma: no cover (schema)
+
+
+def run_paper_scenario(scenario: Scenario, *, progress: bool = False, **options: Any) -> RunResult:
+    """LIPM-only run of the paper's robot (branch point for the closed-loop stage)."""
+    raise ScenarioError("robot", "'paper' (LIPM-only run) is not built yet; use robot: talos")
+
+
+# ---------------------------------------------------------------------- pushes
+def _robust_gain(params: RobotParams, axis: str, cache: dict) -> Any:
+    if axis not in cache:
+        from ..synthesis import synthesize_robust
+
+        cache[axis] = synthesize_robust(params, axis)
+    return cache[axis]
+
+
+def resolve_pushes(scenario: Scenario, params: RobotParams, n_steps: int, dt_s: float,
+                   point_height_m: dict[str | None, float]) -> list[ResolvedPush]:
+    """Turn the scenario's push entries into sampled profiles.
+
+    ``energy_gamma`` pushes: the l2 energy E x gamma_certified of the robot's robust
+    controller (Theorem 1 optimum) on ``axis``; for a push at a link the energy refers to
+    the LIPM-equivalent force (the physical force is divided by z_point / z_CoM).
+    """
+    synth: dict = {}
+    out = []
+    for i, spec in enumerate(scenario.pushes):
+        field = f"pushes.{i}"
+        gamma = None
+        target = None
+        if spec.force_n is not None:
+            if spec.profile == "rectangle":
+                profile = RectangleProfile(spec.start_s, spec.duration_s, spec.force_n)
+            else:
+                profile = HalfSineProfile(spec.start_s, spec.duration_s, spec.force_n)
+        else:
+            result = _robust_gain(params, spec.axis, synth)
+            gamma = float(result.gamma_certified)
+            target = spec.energy_gamma * gamma
+            scale = lipm_equivalent_scale(point_height_m[spec.link], params.com_height_m)
+            physical = target / scale
+            direction = np.zeros(3)
+            direction[AXIS_INDEX[spec.axis]] = 1.0
+            if spec.profile == "worst_case":
+                try:
+                    from ..lipm import discretize
+                    from ..synthesis import worst_case_disturbance
+                except ImportError:
+                    raise ScenarioError(f"{field}.profile", "worst_case needs "
+                                        "wholebody.synthesis.worst_case_disturbance (not available)") from None
+                w = np.asarray(worst_case_disturbance(result.K, discretize(params), physical), dtype=float)
+                profile = SampledProfile(spec.start_s, np.outer(w, direction), dt_s)
+            else:
+                amplitude = physical / unit_shape_energy(spec.profile, spec.duration_s, dt_s)
+                cls = RectangleProfile if spec.profile == "rectangle" else HalfSineProfile
+                profile = cls(spec.start_s, spec.duration_s, tuple(amplitude * direction))
+        samples = sample_profile(profile, dt_s, n_steps)
+        out.append(ResolvedPush(i, spec, Push(profile, spec.link, field), samples, target, gamma))
+    return out
+
+
+# ---------------------------------------------------------------------- talos
+def _channels(n: int, nq: int) -> dict[str, np.ndarray]:
+    nan = np.nan
+    return {
+        "time_s": np.zeros(n),
+        "q_pin": np.zeros((n, nq)),
+        "com_ref_m": np.full((n, 2), nan),
+        "com_cmd_m": np.full((n, 3), nan),
+        "com_meas_m": np.zeros((n, 3)),
+        "com_vel_meas_mps": np.zeros((n, 3)),
+        "zmp_ref_m": np.full((n, 2), nan),
+        "zmp_cmd_m": np.full((n, 2), nan),
+        "zmp_contacts_m": np.zeros((n, 2)),
+        "zmp_ft_m": np.zeros((n, 2)),
+        "force_left_n": np.zeros((n, 3)),
+        "force_right_n": np.zeros((n, 3)),
+        "cop_left_m": np.zeros((n, 2)),
+        "cop_right_m": np.zeros((n, 2)),
+        "contact_left": np.zeros(n, dtype=bool),
+        "contact_right": np.zeros(n, dtype=bool),
+        "push_force_n": np.zeros((n, 3)),
+        "push_point_m": np.full((n, 3), nan),
+        "support_polygon_m": np.full((n, MAX_VERTICES, 2), nan),
+        "support_margin_m": np.zeros(n),
+        "foot_tilt_left_rad": np.zeros(n),
+        "foot_tilt_right_rad": np.zeros(n),
+        "foot_lift_left_m": np.zeros(n),
+        "foot_lift_right_m": np.zeros(n),
+        "trunk_tilt_rad": np.zeros(n),
+    }
+
+
+def _measured_state(m: Any) -> MeasuredState:
+    return MeasuredState(
+        time_s=m.time_s, q_pin=m.q_pin, v_pin=m.v_pin, com_in_world_m=m.com_in_world_m,
+        com_vel_in_world_mps=m.com_vel_in_world_mps, zmp_in_world_m=np.array(m.zmp_contacts_in_world_m),
+        zmp_ft_in_world_m=np.array(m.zmp_ft_in_world_m), contact_left=m.contact["left"],
+        contact_right=m.contact["right"], force_left_n=m.force_in_world_n["left"],
+        force_right_n=m.force_in_world_n["right"], left_sole_in_world=m.sole_in_world["left"],
+        right_sole_in_world=m.sole_in_world["right"], support_polygon_in_world_m=m.support_polygon_m,
+        support_margin_m=m.support_margin_m,
+    )
+
+
+def run_talos_scenario(scenario: Scenario, *, progress: bool = False, sim_settings: Any = None,
+                       stop_after_fall_s: float = STOP_AFTER_FALL_S, controller_options: dict | None = None,
+                       ) -> RunResult:
+    """Full-body run of Talos in PyBullet (see module docstring)."""
+    from ..body.model import load_robot_model
+    from ..sim.backend import PyBulletBackend, SimSettings
+    from ..sim.fall import FallDetector
+    from ..sim.measure import Sensors
+    from ..sim.support import padded
+
+    model = load_robot_model("talos")
+    params = model.robot_params()
+    settings = sim_settings or SimSettings(dt_s=params.dt_s)
+    dt = settings.dt_s
+    n_steps = int(round(scenario.duration_s / dt))
+    q0 = model.half_sitting
+    backend = PyBulletBackend(model, q0, settings)
+    try:
+        sensors = Sensors(model, backend)
+        for _ in range(int(round(SETTLE_S / dt))):
+            backend.step()
+        backend.step_count = 0
+        backend.time_s = 0.0
+        m0 = sensors.read()
+        heights: dict[str | None, float] = {None: float(m0.com_in_world_m[2])}
+        for spec in scenario.pushes:
+            if spec.link is not None and spec.link not in heights:
+                if spec.link not in backend.link_index:
+                    raise ScenarioError(f"pushes.{scenario.pushes.index(spec)}.link",
+                                        f"robot talos has no link {spec.link!r}")
+                heights[spec.link] = _link_com_world(backend, spec.link)[2]
+        pushes = resolve_pushes(scenario, params, n_steps, dt, heights)
+        context = ControllerContext(
+            params=params, dt_s=dt, duration_s=scenario.duration_s, joint_names=model.joint_names,
+            q_init=q0.copy(), com_init_in_world_m=m0.com_in_world_m.copy(),
+            left_sole_init_in_world=m0.sole_in_world["left"].copy(),
+            right_sole_init_in_world=m0.sole_in_world["right"].copy(),
+            trunk_rotation_init_in_world=model.frame_pose(q0, model.trunk_frame)[:3, :3],
+            foot_corners_in_sole_m={s: f.corners_in_sole_m.copy() for s, f in model.feet.items()},
+            gait=scenario.gait.model_dump(exclude_none=True), seed=scenario.seed,
+        )
+        controller = make_controller(scenario.controller, context, **(controller_options or {}))
+        targets = controller.reset(context, _measured_state(m0))
+        ts = _channels(n_steps, model.nq)
+        fall = FallDetector(float(q0[2]))
+        ik = None
+        sent_joints = None
+        push_total = np.zeros((n_steps, 3))
+        for rp in pushes:
+            push_total += rp.samples_n
+        active = np.any(push_total != 0.0, axis=1)
+        onset_point: dict[int, np.ndarray] = {}
+        bar = _progress_bar(progress and scenario.duration_s > 2.0, n_steps)
+        com_prev = m0.com_in_world_m
+        k_end = n_steps
+        stop_at = None
+        t_wall = time.perf_counter()
+        for k in range(n_steps):
+            # 1. pushes for this step
+            if active[k]:
+                for rp in pushes:
+                    f = rp.samples_n[k]
+                    if f[0] == 0.0 and f[1] == 0.0 and f[2] == 0.0:
+                        continue
+                    point = com_prev if rp.push.link is None else _link_com_world(backend, rp.push.link)
+                    backend.apply_force(f, point, rp.push.link)
+                    ts["push_point_m"][k] = point
+                    onset_point.setdefault(rp.index, np.array(point))
+                ts["push_force_n"][k] = push_total[k]
+            # 2. joint targets
+            joints = targets.joint_positions
+            if joints is None:
+                if ik is None:
+                    from ..body.ik import WholeBodyIK
+
+                    ik = WholeBodyIK(model, q0)
+                ik.set_targets(com_in_world_m=targets.com_in_world_m,
+                               left_sole_in_world=targets.left_sole_in_world,
+                               right_sole_in_world=targets.right_sole_in_world,
+                               trunk_rotation_in_world=targets.trunk_rotation_in_world)
+                joints = ik.solve(1)[7:]
+            if joints is not sent_joints:
+                backend.set_joint_targets(joints)
+                sent_joints = joints
+            # 3. physics + sensors
+            backend.step()
+            m = sensors.read()
+            com_prev = m.com_in_world_m
+            _record(ts, k, m, targets, padded)
+            if fall.update(m.time_s, m.base_height_m, m.trunk_tilt_rad) and stop_at is None:
+                stop_at = fall.time_s + stop_after_fall_s
+            if stop_at is not None and m.time_s >= stop_at - 1e-12:
+                k_end = k + 1
+                break
+            # 4. controller
+            targets = controller.step(_measured_state(m))
+            if bar is not None and k % 100 == 99:
+                bar.update(100)
+        wall_s = time.perf_counter() - t_wall
+        if bar is not None:
+            bar.close()
+        if k_end < n_steps:
+            ts = {name: arr[:k_end] for name, arr in ts.items()}
+        metadata = _metadata(model, params, settings, scenario, q0)
+        summary = build_summary(
+            scenario=scenario, params=params, timeseries=ts, pushes=pushes, fall=fall.outcome(),
+            wall_s=wall_s, dt_s=dt, onset_points=onset_point, com_height_m=params.com_height_m,
+            controller_has_zmp_cmd=bool(np.any(np.isfinite(ts["zmp_cmd_m"][:, 0]))),
+        )
+        return RunResult(summary=summary, timeseries=ts, metadata=metadata, fell=bool(summary["fell"]))
+    finally:
+        backend.close()
+
+
+def _record(ts: dict, k: int, m: Any, targets: BodyTargets, padded: Any) -> None:
+    ts["time_s"][k] = m.time_s
+    ts["q_pin"][k] = m.q_pin
+    ts["com_meas_m"][k] = m.com_in_world_m
+    ts["com_vel_meas_mps"][k] = m.com_vel_in_world_mps
+    ts["com_ref_m"][k] = targets.com_ref_in_world_m[:2]
+    ts["com_cmd_m"][k] = targets.com_in_world_m
+    ts["zmp_ref_m"][k] = targets.zmp_ref_in_world_m
+    if targets.zmp_cmd_in_world_m is not None:
+        ts["zmp_cmd_m"][k] = targets.zmp_cmd_in_world_m
+    ts["zmp_contacts_m"][k] = m.zmp_contacts_in_world_m
+    ts["zmp_ft_m"][k] = m.zmp_ft_in_world_m
+    ts["force_left_n"][k] = m.force_in_world_n["left"]
+    ts["force_right_n"][k] = m.force_in_world_n["right"]
+    ts["cop_left_m"][k] = m.cop_in_world_m["left"]
+    ts["cop_right_m"][k] = m.cop_in_world_m["right"]
+    ts["contact_left"][k] = m.contact["left"]
+    ts["contact_right"][k] = m.contact["right"]
+    poly = m.support_polygon_m
+    if k == 0 or poly is not _record.last_polygon:  # type: ignore[attr-defined]
+        _record.last_padded = padded(poly)  # type: ignore[attr-defined]
+        _record.last_polygon = poly  # type: ignore[attr-defined]
+    ts["support_polygon_m"][k] = _record.last_padded  # type: ignore[attr-defined]
+    ts["support_margin_m"][k] = m.support_margin_m
+    ts["foot_tilt_left_rad"][k] = m.foot_tilt_rad["left"]
+    ts["foot_tilt_right_rad"][k] = m.foot_tilt_rad["right"]
+    ts["foot_lift_left_m"][k] = m.foot_lift_m["left"]
+    ts["foot_lift_right_m"][k] = m.foot_lift_m["right"]
+    ts["trunk_tilt_rad"][k] = m.trunk_tilt_rad
+
+
+_record.last_polygon = None  # type: ignore[attr-defined]
+_record.last_padded = None  # type: ignore[attr-defined]
+
+
+def _link_com_world(backend: Any, link: str) -> np.ndarray:
+    idx = backend.link_index_of(link)
+    p = backend.p
+    if idx == -1:
+        pos, _ = p.getBasePositionAndOrientation(backend.robot, physicsClientId=backend.client)
+        return np.array(pos)
+    return np.array(p.getLinkState(backend.robot, idx, computeForwardKinematics=True,
+                                   physicsClientId=backend.client)[0])
+
+
+def _progress_bar(enabled: bool, total: int) -> Any:
+    if not enabled:
+        return None
+    try:
+        from tqdm import tqdm
+    except ImportError:  # pragma: no cover
+        return None
+    return tqdm(total=total, unit="step", unit_scale=True, leave=False, desc="simulating")
+
+
+def _metadata(model: Any, params: RobotParams, settings: Any, scenario: Scenario, q0: np.ndarray) -> dict:
+    from dataclasses import asdict
+
+    return {
+        "robot": model.name,
+        "joint_names": list(model.joint_names),
+        "urdf_path": str(model.assets.urdf_path),
+        "package_dirs": model.assets.package_dirs,
+        "dt_s": settings.dt_s,
+        "sim_settings": asdict(settings),
+        "robot_params": asdict(params),
+        "sigma_safety_margin_m": model.sigma_safety_margin_m,
+        "feet": {s: {"sole_frame": f.sole_frame, "length_m": f.length_m, "width_m": f.width_m,
+                     "corners_in_sole_m": f.corners_in_sole_m.tolist()} for s, f in model.feet.items()},
+        "q_init": q0.tolist(),
+        "scenario": scenario_to_dict(scenario),
+        "channels_note": "zmp_cmd_m is NaN for controllers without a ZMP command (rigid); "
+                         "time series stop 0.5 s after a detected fall",
+    }

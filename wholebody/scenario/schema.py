@@ -1,0 +1,240 @@
+"""Scenario files (pydantic v2): what one headless run does.
+
+```yaml
+robot: talos                 # talos | paper (paper = LIPM-only run of the paper's robot)
+controller: rigid            # rigid | robust | hinf1 | hinf2 | hinf3 | hinf4 | dcm
+duration_s: 4.0
+seed: 0
+gait: {type: stand}          # or {type: walk, n_steps: 8, step_length_m: 0.1, step_duration_s: 0.8, ...}
+pushes:
+  - {start_s: 1.0, duration_s: 0.1, force_n: [0, 110, 0], profile: rectangle}   # link: torso_2_link
+  - {start_s: 1.0, axis: y, energy_gamma: 0.9, profile: worst_case}
+```
+
+Every push gives exactly one of ``force_n`` (a 3-vector in the world frame [N]) or
+``energy_gamma`` (an l2 energy in units of the robot's certified gamma on ``axis``, paper
+(13)-(16)). ``duration_s`` is required for rectangle / half_sine and not allowed for
+worst_case (which lasts until its impulse response has decayed). Unknown keys, wrong types,
+NaN/inf and out-of-range values are rejected; :func:`scenario_error` turns pydantic's error
+into one :class:`~wholebody.exceptions.ScenarioError` naming the field and what is allowed.
+"""
+
+from __future__ import annotations
+
+from typing import Any, Literal, Optional
+
+from pydantic import BaseModel, ConfigDict, Field, ValidationError, field_validator, model_validator
+
+from ..exceptions import ScenarioError
+
+ROBOTS = ("talos", "paper")
+CONTROLLERS = ("rigid", "robust", "hinf1", "hinf2", "hinf3", "hinf4", "dcm")
+FORCE_PROFILES = ("rectangle", "half_sine")
+ENERGY_PROFILES = ("worst_case", "rectangle", "half_sine")
+GAITS = ("stand", "walk")
+
+_CONFIG = ConfigDict(extra="forbid", allow_inf_nan=False, strict=True, frozen=True)
+
+
+class Gait(BaseModel):
+    """``{type: stand}`` or ``{type: walk, n_steps, step_length_m, step_duration_s,
+    double_support_s, step_width_m, step_height_m, start_s}``."""
+
+    model_config = _CONFIG
+
+    type: Literal["stand", "walk"] = "stand"
+    n_steps: Optional[int] = Field(default=None, ge=1)
+    step_length_m: Optional[float] = Field(default=None, ge=-0.4, le=0.4)
+    step_duration_s: Optional[float] = Field(default=None, gt=0.0)
+    double_support_s: Optional[float] = Field(default=None, ge=0.0)
+    step_width_m: Optional[float] = Field(default=None, gt=0.0, le=0.6)
+    step_height_m: Optional[float] = Field(default=None, ge=0.0, le=0.3)
+    start_s: Optional[float] = Field(default=None, ge=0.0)
+
+    @model_validator(mode="after")
+    def _check(self) -> "Gait":
+        walk_fields = [n for n in type(self).model_fields if n != "type" and getattr(self, n) is not None]
+        if self.type == "stand":
+            if walk_fields:
+                raise ValueError(f"{walk_fields[0]}: only allowed when type is walk")
+            return self
+        if self.n_steps is None:
+            raise ValueError("n_steps: is required when type is walk (an integer >= 1)")
+        if (self.double_support_s is not None and self.step_duration_s is not None
+                and self.double_support_s >= self.step_duration_s):
+            raise ValueError(f"double_support_s: must be below step_duration_s={self.step_duration_s}, "
+                             f"got {self.double_support_s}")
+        return self
+
+    def walk_parameters(self) -> dict[str, Any]:
+        """The walking parameters with defaults filled in (step 0.1 m, 0.8 s, 0.2 s double
+        support, step height 0.05 m, first step at 0.5 s; width None = the model's feet)."""
+        return {
+            "n_steps": self.n_steps,
+            "step_length_m": 0.1 if self.step_length_m is None else self.step_length_m,
+            "step_duration_s": 0.8 if self.step_duration_s is None else self.step_duration_s,
+            "double_support_s": 0.2 if self.double_support_s is None else self.double_support_s,
+            "step_width_m": self.step_width_m,
+            "step_height_m": 0.05 if self.step_height_m is None else self.step_height_m,
+            "start_s": 0.5 if self.start_s is None else self.start_s,
+        }
+
+
+class PushSpec(BaseModel):
+    """One push (see module docstring)."""
+
+    model_config = _CONFIG
+
+    start_s: float = Field(ge=0.0)
+    duration_s: Optional[float] = Field(default=None, gt=0.0)
+    profile: Literal["rectangle", "half_sine", "worst_case"] = "rectangle"
+    force_n: Optional[tuple[float, float, float]] = None
+    axis: Optional[Literal["x", "y"]] = None
+    energy_gamma: Optional[float] = Field(default=None, gt=0.0)
+    link: Optional[str] = Field(default=None, min_length=1)
+
+    @field_validator("force_n", mode="before")
+    @classmethod
+    def _force_length(cls, value: Any) -> Any:
+        if isinstance(value, (list, tuple)) and len(value) != 3:
+            raise ValueError(f"must have exactly 3 components [fx, fy, fz], got {len(value)}")
+        if isinstance(value, list):
+            return tuple(value)
+        return value
+
+    @model_validator(mode="after")
+    def _check(self) -> "PushSpec":
+        if self.force_n is not None and self.energy_gamma is not None:
+            raise ValueError("force_n: give either force_n or energy_gamma, not both")
+        if self.force_n is None and self.energy_gamma is None:
+            raise ValueError("force_n: one of force_n [fx, fy, fz] or energy_gamma (with axis) is required")
+        if self.force_n is not None:
+            if self.profile not in FORCE_PROFILES:
+                raise ValueError(f"profile: {self.profile!r} needs energy_gamma; with force_n allowed: "
+                                 f"{', '.join(FORCE_PROFILES)}")
+            if self.axis is not None:
+                raise ValueError("axis: only allowed with energy_gamma (force_n gives the direction)")
+            if self.duration_s is None:
+                raise ValueError("duration_s: is required with force_n (a number > 0)")
+        else:
+            if self.axis is None:
+                raise ValueError("axis: is required with energy_gamma (allowed: x, y)")
+            if self.profile == "worst_case" and self.duration_s is not None:
+                raise ValueError("duration_s: not allowed for profile worst_case (it lasts until the "
+                                 "impulse response has decayed)")
+            if self.profile != "worst_case" and self.duration_s is None:
+                raise ValueError(f"duration_s: is required for profile {self.profile} (a number > 0)")
+        return self
+
+    @property
+    def is_energy(self) -> bool:
+        return self.energy_gamma is not None
+
+
+class Scenario(BaseModel):
+    """A scenario file."""
+
+    model_config = _CONFIG
+
+    robot: Literal["talos", "paper"]
+    controller: Literal["rigid", "robust", "hinf1", "hinf2", "hinf3", "hinf4", "dcm"]
+    duration_s: float = Field(gt=0.0, le=3600.0)
+    seed: int = Field(default=0, ge=0)
+    gait: Gait = Field(default_factory=Gait)
+    pushes: tuple[PushSpec, ...] = ()
+
+    @field_validator("pushes", mode="before")
+    @classmethod
+    def _pushes_list(cls, value: Any) -> Any:
+        return tuple(value) if isinstance(value, list) else value
+
+    @model_validator(mode="after")
+    def _check(self) -> "Scenario":
+        for i, push in enumerate(self.pushes):
+            if push.start_s >= self.duration_s:
+                raise ValueError(f"pushes.{i}.start_s: must be before the end of the run "
+                                 f"(duration_s={self.duration_s}), got {push.start_s}")
+        return self
+
+
+# ---------------------------------------------------------------------- errors
+_TYPE_WORDS = {
+    "float_type": "a number", "float_parsing": "a number", "int_type": "an integer",
+    "int_parsing": "an integer", "int_from_float": "an integer", "string_type": "a string",
+    "dict_type": "a mapping", "model_type": "a mapping", "tuple_type": "a list",
+    "list_type": "a list", "bool_type": "true or false", "model_attributes_type": "a mapping",
+}
+
+
+def _field_name(loc: tuple) -> str:
+    return ".".join(str(part) for part in loc) if loc else "scenario"
+
+
+def _allowed_keys(model: type[BaseModel], loc: tuple) -> list[str]:
+    """Field names of the model at ``loc`` (for unknown-key messages)."""
+    current: Any = model
+    for part in loc[:-1]:
+        if isinstance(part, int):
+            continue
+        info = current.model_fields.get(part) if hasattr(current, "model_fields") else None
+        if info is None:
+            return []
+        ann = info.annotation
+        nested = next((a for a in getattr(ann, "__args__", ()) if isinstance(a, type) and issubclass(a, BaseModel)), None)
+        current = nested or ann
+    return list(getattr(current, "model_fields", {}))
+
+
+def scenario_error(exc: ValidationError, model: type[BaseModel] = None) -> ScenarioError:  # type: ignore[assignment]
+    """The first validation error as a one-line :class:`ScenarioError` (field, what is allowed)."""
+    model = model or Scenario
+    err = exc.errors(include_url=False)[0]
+    loc = tuple(err.get("loc", ()))
+    kind = err.get("type", "")
+    value = err.get("input")
+    ctx = err.get("ctx") or {}
+    field = _field_name(loc)
+    if kind == "extra_forbidden":
+        allowed = _allowed_keys(model, loc)
+        return ScenarioError(field, f"unknown key (allowed: {', '.join(allowed)})")
+    if kind == "missing":
+        return ScenarioError(field, "is required")
+    if kind == "literal_error":
+        allowed = str(ctx.get("expected", "")).replace("'", "")
+        return ScenarioError(field, f"unknown value {value!r} (allowed: {allowed})")
+    if kind == "finite_number":
+        return ScenarioError(field, f"must be a finite number, got {value!r}")
+    if kind in ("greater_than", "greater_than_equal", "less_than", "less_than_equal"):
+        op = {"greater_than": ">", "greater_than_equal": ">=", "less_than": "<", "less_than_equal": "<="}[kind]
+        bound = next(iter(ctx.values()), "")
+        return ScenarioError(field, f"must be {op} {bound}, got {value!r}")
+    if kind in ("too_short", "too_long") and loc and loc[-1] == "force_n":
+        return ScenarioError(field, f"must have exactly 3 components [fx, fy, fz], got {ctx.get('actual_length')}")
+    if kind == "string_too_short":
+        return ScenarioError(field, "must not be empty")
+    if kind in _TYPE_WORDS:
+        return ScenarioError(field, f"must be {_TYPE_WORDS[kind]}, got {value!r}")
+    if kind == "value_error":
+        msg = str(ctx.get("error", err.get("msg", "")))
+        if ": " in msg and " " not in msg.split(": ", 1)[0]:
+            sub, msg = msg.split(": ", 1)
+            field = f"{field}.{sub}" if loc else sub
+        return ScenarioError(field, msg)
+    return ScenarioError(field, str(err.get("msg", "invalid value")))
+
+
+def validate_scenario(data: Any) -> Scenario:
+    """Validate a parsed mapping; raise :class:`ScenarioError` (one line) if invalid."""
+    if not isinstance(data, dict):
+        raise ScenarioError("scenario", f"must be a mapping of keys (robot, controller, duration_s, ...), "
+                                        f"got {type(data).__name__}")
+    try:
+        return Scenario.model_validate(data)
+    except ValidationError as exc:
+        raise scenario_error(exc) from None
+
+
+def scenario_to_dict(scenario: Scenario) -> dict[str, Any]:
+    """Plain (JSON-friendly) mapping of a scenario, without unset optional keys."""
+    return scenario.model_dump(mode="json", exclude_none=True)
+

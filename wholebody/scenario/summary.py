@@ -1,0 +1,162 @@
+"""The run summary (``wholebody run --json``) computed from the recorded time series.
+
+Fields (issue 3, kept by later stages):
+- ``robot``, ``controller``, ``duration_s``, ``simulated_s`` (shorter after a fall), ``seed``;
+- ``fell``, ``fall_time_s`` (null if none), ``fall_reason``;
+- ``zmp_left_support``: the measured ZMP (contact points) ever came within
+  :data:`~wholebody.sim.support.EDGE_TOLERANCE_M` of the support polygon's edge or left it
+  (or no foot touched the floor), before any fall;
+- ``min_support_margin_m``: smallest signed margin (> 0 inside) before any fall;
+- ``zmp``: per axis ``peak_error_m`` = max |measured ZMP - reference ZMP|, ``sigma_m``,
+  ``lipm_peak_error_m`` (same push on the LIPM; null here, the closed-loop stage fills it)
+  and ``commanded_vs_measured_rms_m`` (null without a ZMP command);
+- ``pushes``: per push ``impulse_ns`` (norm of sum f T), ``energy_l2`` (the paper's
+  (sum ||f[k]||^2)^(1/2)), ``peak_force_n``, ``lipm_equivalent_scale`` = z_point / z_CoM at
+  onset and the LIPM-equivalent energy and peak force;
+- ``zmp_methods_rms_diff_m`` (contact points vs ankle F/T, whole run while both feet carry
+  load... i.e. wherever both are defined) and ``zmp_methods_rms_diff_pushes_m`` (push windows
+  plus 0.5 s), ``zmp_methods_max_diff_m``;
+- ``base_drift_m``, ``max_foot_tilt_rad``, ``foot_lifted``, ``max_trunk_tilt_rad``;
+- ``realtime_factor`` = simulated time / wall time of the loop (the only field that differs
+  between two identical runs).
+"""
+
+from __future__ import annotations
+
+import math
+from typing import Any
+
+import numpy as np
+
+from ..disturbances import energy_l2, impulse_ns
+from ..sim.support import EDGE_TOLERANCE_M, LIFT_THRESHOLD_M, TILT_THRESHOLD_RAD
+
+PUSH_WINDOW_TAIL_S = 0.5
+NONDETERMINISTIC_FIELDS = ("realtime_factor",)
+
+
+def _f(x: Any) -> float | None:
+    """JSON-friendly float (None for NaN / None)."""
+    if x is None:
+        return None
+    x = float(x)
+    return None if math.isnan(x) else x
+
+
+def build_summary(*, scenario: Any, params: Any, timeseries: dict, pushes: list, fall: Any, wall_s: float,
+                  dt_s: float, onset_points: dict, com_height_m: float, controller_has_zmp_cmd: bool) -> dict:
+    ts = timeseries
+    t = ts["time_s"]
+    n = len(t)
+    valid = np.ones(n, dtype=bool) if not fall.fell else t < fall.time_s + 1e-12
+    zmp = ts["zmp_contacts_m"][valid]
+    ref = ts["zmp_ref_m"][valid]
+    margin = ts["support_margin_m"][valid]
+    err = np.abs(zmp - ref)
+    zmp_axes = {}
+    for i, axis in enumerate("xy"):
+        cmd_rms = None
+        if controller_has_zmp_cmd:
+            cmd = ts["zmp_cmd_m"][valid][:, i]
+            d = zmp[:, i] - cmd
+            d = d[np.isfinite(d)]
+            cmd_rms = _f(np.sqrt(np.mean(d * d))) if d.size else None
+        e = err[:, i]
+        zmp_axes[axis] = {
+            "peak_error_m": _f(np.nanmax(e)) if np.any(np.isfinite(e)) else None,
+            "sigma_m": float(params.sigma(axis)),
+            "lipm_peak_error_m": None,
+            "commanded_vs_measured_rms_m": cmd_rms,
+        }
+    finite_margin = margin[np.isfinite(margin)]
+    left_support = bool(finite_margin.size < margin.size or
+                        (finite_margin.size and finite_margin.min() < EDGE_TOLERANCE_M))
+    diff = ts["zmp_contacts_m"] - ts["zmp_ft_m"]
+    dn = np.hypot(diff[:, 0], diff[:, 1])
+    ok = valid & np.isfinite(dn)
+    in_push = np.zeros(n, dtype=bool)
+    push_rows = []
+    for rp in pushes:
+        prof = rp.push.profile
+        in_push |= (t >= prof.start_s) & (t < prof.end_s + PUSH_WINDOW_TAIL_S)
+        s = rp.samples_n
+        imp = impulse_ns(s, dt_s)
+        norms = np.linalg.norm(s, axis=1)
+        point = onset_points.get(rp.index)
+        scale = float(point[2] / com_height_m) if point is not None else None
+        e2 = energy_l2(s)
+        row = {
+            "index": rp.index,
+            "profile": rp.spec.profile,
+            "link": rp.spec.link,
+            "start_s": float(prof.start_s),
+            "duration_s": float(prof.end_s - prof.start_s),
+            "peak_force_n": float(norms.max()),
+            "impulse_ns": float(np.linalg.norm(imp)),
+            "impulse_vector_ns": [float(x) for x in imp],
+            "energy_l2": e2,
+            "lipm_equivalent_scale": scale,
+            "lipm_equivalent_energy_l2": None if scale is None else e2 * scale,
+            "lipm_equivalent_peak_force_n": None if scale is None else float(norms.max()) * scale,
+            "applied": point is not None,
+        }
+        if rp.spec.energy_gamma is not None:
+            row.update(axis=rp.spec.axis, energy_gamma=rp.spec.energy_gamma, gamma_certified=rp.gamma_certified,
+                       energy_target_l2=rp.energy_target_l2)
+        push_rows.append(row)
+
+    def rms(mask: np.ndarray) -> float | None:
+        m = mask & ok
+        return _f(np.sqrt(np.mean(dn[m] ** 2))) if m.any() else None
+
+    q = ts["q_pin"]
+    tilt = np.maximum(ts["foot_tilt_left_rad"], ts["foot_tilt_right_rad"])[valid]
+    lift = np.maximum(ts["foot_lift_left_m"], ts["foot_lift_right_m"])[valid]
+    simulated = float(t[-1]) if n else 0.0
+    return {
+        "robot": scenario.robot,
+        "controller": scenario.controller,
+        "duration_s": float(scenario.duration_s),
+        "simulated_s": simulated,
+        "seed": int(scenario.seed),
+        "fell": bool(fall.fell),
+        "fall_time_s": _f(fall.time_s),
+        "fall_reason": fall.reason,
+        "zmp_left_support": left_support,
+        "min_support_margin_m": _f(finite_margin.min()) if finite_margin.size else None,
+        "zmp": zmp_axes,
+        "pushes": push_rows,
+        "zmp_methods_rms_diff_m": rms(np.ones(n, dtype=bool)),
+        "zmp_methods_rms_diff_pushes_m": rms(in_push),
+        "zmp_methods_max_diff_m": _f(dn[ok].max()) if ok.any() else None,
+        "base_drift_m": float(np.linalg.norm(q[-1, :3] - q[0, :3])) if n else 0.0,
+        "max_foot_tilt_rad": _f(tilt.max()) if tilt.size else None,
+        "foot_lifted": bool(tilt.size and (tilt.max() > TILT_THRESHOLD_RAD or lift.max() > LIFT_THRESHOLD_M)),
+        "max_trunk_tilt_rad": _f(fall.max_trunk_tilt_rad),
+        "realtime_factor": simulated / wall_s if wall_s > 0 else None,
+    }
+
+
+def format_summary(summary: dict) -> str:
+    """A short human-readable verdict table."""
+    lines = [f"robot {summary['robot']}  controller {summary['controller']}  "
+             f"duration {summary['duration_s']:g} s (simulated {summary['simulated_s']:.3f} s)"]
+    fell = "yes at %.3f s (%s)" % (summary["fall_time_s"], summary["fall_reason"]) if summary["fell"] else "no"
+    lines.append(f"  fell                 {fell}")
+    m = summary["min_support_margin_m"]
+    lines.append(f"  ZMP left support     {'yes' if summary['zmp_left_support'] else 'no'}"
+                 f"   (min margin {'n/a' if m is None else f'{m * 1000:.2f} mm'})")
+    for axis in "xy":
+        z = summary["zmp"][axis]
+        pe = z["peak_error_m"]
+        ratio = "n/a" if pe is None else f"{pe / z['sigma_m']:.3f}"
+        pe_s = "n/a" if pe is None else f"{pe * 1000:.2f} mm"
+        lines.append(f"  ZMP peak error {axis}     {pe_s}  = {ratio} sigma (sigma {z['sigma_m'] * 1000:.1f} mm)")
+    d = summary["zmp_methods_rms_diff_m"]
+    lines.append(f"  ZMP contacts vs F/T  {'n/a' if d is None else f'{d * 1000:.3f} mm RMS'}")
+    for p in summary["pushes"]:
+        lines.append(f"  push {p['index']}: {p['profile']} at {p['link'] or 'CoM'} peak {p['peak_force_n']:.1f} N, "
+                     f"impulse {p['impulse_ns']:.2f} N s, energy {p['energy_l2']:.1f}")
+    rtf = summary["realtime_factor"]
+    lines.append(f"  real-time factor     {'n/a' if rtf is None else f'{rtf:.2f}'}")
+    return "\n".join(lines)

@@ -1,0 +1,277 @@
+"""PyBullet backend: DIRECT mode, 1 kHz physics, plane floor, joint position control.
+
+Settings that a trial found stable (:class:`SimSettings`): 50 solver iterations (fewer give
+centimetre ZMP jitter), ``velocityGain`` 1.0, lateral friction 1.0 on feet and floor,
+self-collision off (plain self-collision blows Talos up), URDF effort limits as motor forces.
+
+Floating-base conventions: PyBullet's base pose and velocity are those of the base link's
+INERTIAL frame (offset and, with ``URDF_USE_INERTIA_FROM_FILE``, rotated); pinocchio wants
+the URDF root frame with velocities in the root (local) frame. :meth:`PyBulletBackend.read`
+converts; :meth:`PyBulletBackend.reset_configuration` does the inverse.
+
+Joint order differs between PyBullet and pinocchio: everything is mapped by joint name.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+from typing import TYPE_CHECKING, Any
+
+import numpy as np
+
+from ..body.assets import configure_pybullet_search_path
+from ..exceptions import DependencyError, RobotModelError
+
+if TYPE_CHECKING:
+    from ..body.model import RobotModel
+
+
+def _pybullet() -> Any:
+    try:
+        import pybullet
+    except ImportError as exc:  # pragma: no cover
+        raise DependencyError("PyBullet is required for the simulation: pip install pybullet==3.2.7") from exc
+    return pybullet
+
+
+@dataclass(frozen=True)
+class SimSettings:
+    """Physics settings (defaults: the stable trial settings).
+
+    Attributes:
+        dt_s: physics time step [s].
+        solver_iterations: PyBullet constraint solver iterations.
+        position_gain: POSITION_CONTROL positionGain (PyBullet's default is 0.1).
+        velocity_gain: POSITION_CONTROL velocityGain.
+        lateral_friction: friction coefficient of the feet and the floor.
+        gravity_mps2: gravity [m/s^2].
+        self_collision: enable self-collision (off: it blows the robot up).
+    """
+
+    dt_s: float = 0.001
+    solver_iterations: int = 50
+    position_gain: float = 0.1
+    velocity_gain: float = 1.0
+    lateral_friction: float = 1.0
+    gravity_mps2: float = 9.81
+    self_collision: bool = False
+
+
+def _quat_to_matrix(x: float, y: float, z: float, w: float) -> np.ndarray:
+    return np.array([
+        [1 - 2 * (y * y + z * z), 2 * (x * y - z * w), 2 * (x * z + y * w)],
+        [2 * (x * y + z * w), 1 - 2 * (x * x + z * z), 2 * (y * z - x * w)],
+        [2 * (x * z - y * w), 2 * (y * z + x * w), 1 - 2 * (x * x + y * y)],
+    ])
+
+
+def _matrix_to_quat(R: np.ndarray) -> np.ndarray:
+    """Rotation matrix -> quaternion xyzw (w >= 0)."""
+    import pinocchio as pin
+
+    q = pin.Quaternion(R).coeffs()  # x y z w
+    q = np.array(q, dtype=float)
+    return q if q[3] >= 0 else -q
+
+
+class PyBulletBackend:
+    """One PyBullet DIRECT client holding the robot and a plane.
+
+    Args:
+        model: robot description (URDF, joint names, feet).
+        q_init: initial pinocchio configuration (root frame); joints are reset to it and the
+            position-control targets set to it.
+        settings: physics settings.
+    """
+
+    def __init__(self, model: "RobotModel", q_init: np.ndarray, settings: SimSettings | None = None) -> None:
+        p = _pybullet()
+        self.p = p
+        self.model = model
+        self.settings = settings or SimSettings()
+        s = self.settings
+        self.client = p.connect(p.DIRECT)
+        cid = self.client
+        configure_pybullet_search_path(model.assets, cid)
+        p.resetSimulation(physicsClientId=cid)
+        p.setPhysicsEngineParameter(fixedTimeStep=s.dt_s, numSolverIterations=s.solver_iterations,
+                                    numSubSteps=0, deterministicOverlappingPairs=1,
+                                    jointFeedbackMode=p.JOINT_FEEDBACK_IN_WORLD_SPACE,
+                                    physicsClientId=cid)
+        p.setGravity(0.0, 0.0, -s.gravity_mps2, physicsClientId=cid)
+        plane_shape = p.createCollisionShape(p.GEOM_PLANE, physicsClientId=cid)
+        self.plane = p.createMultiBody(0.0, plane_shape, physicsClientId=cid)
+        flags = p.URDF_USE_INERTIA_FROM_FILE
+        if s.self_collision:
+            flags |= p.URDF_USE_SELF_COLLISION
+        self.robot = p.loadURDF(str(model.assets.urdf_path), [0, 0, 1], flags=flags, physicsClientId=cid)
+        self.link_index: dict[str, int] = {}
+        joint_index: dict[str, int] = {}
+        max_force: dict[str, float] = {}
+        for i in range(p.getNumJoints(self.robot, physicsClientId=cid)):
+            info = p.getJointInfo(self.robot, i, physicsClientId=cid)
+            self.link_index[info[12].decode()] = i
+            if info[2] != p.JOINT_FIXED:
+                joint_index[info[1].decode()] = i
+                max_force[info[1].decode()] = float(info[10])
+        if sorted(joint_index) != sorted(model.joint_names):
+            raise RobotModelError("PyBullet and pinocchio see different actuated joints")
+        names = model.joint_names
+        self.joint_names = names
+        self.pb_joint_indices = [joint_index[n] for n in names]  # pinocchio order
+        self.pin_q_indices = np.array([model.q_index[n] for n in names])
+        self.pin_v_indices = np.array([model.v_index[n] for n in names])
+        self.effort_limits_nm = np.array([max_force[n] for n in names])
+        base_root_link = p.getBodyInfo(self.robot, physicsClientId=cid)[0].decode()
+        self.link_index[base_root_link] = -1
+        dyn = p.getDynamicsInfo(self.robot, -1, physicsClientId=cid)
+        self.base_inertial_pos_in_root = np.array(dyn[3], dtype=float)
+        self.R_root_inertial = _quat_to_matrix(*dyn[4])
+        self.foot_link_index = {side: self.link_index[f.link] for side, f in model.feet.items()}
+        self._foot_side_of_link = {v: k for k, v in self.foot_link_index.items()}
+        for side, link in self.foot_link_index.items():
+            p.changeDynamics(self.robot, link, lateralFriction=s.lateral_friction, physicsClientId=cid)
+        p.changeDynamics(self.plane, -1, lateralFriction=s.lateral_friction, physicsClientId=cid)
+        self.ankle_pb_index = {side: joint_index[f.ankle_joint] for side, f in model.feet.items()}
+        for idx in self.ankle_pb_index.values():
+            p.enableJointForceTorqueSensor(self.robot, idx, True, physicsClientId=cid)
+        self._ankle_order = [self.ankle_pb_index["left"], self.ankle_pb_index["right"]]
+        self._velocity_gains = [s.velocity_gain] * len(names)
+        self._position_gains = [s.position_gain] * len(names)
+        self._forces = list(self.effort_limits_nm)
+        self.time_s = 0.0
+        self.step_count = 0
+        self.reset_configuration(q_init)
+        self.set_joint_targets(q_init[self.pin_q_indices])
+
+    # ------------------------------------------------------------------ state
+    def reset_configuration(self, q_pin: np.ndarray, v_pin: np.ndarray | None = None) -> None:
+        """Teleport the robot to a pinocchio configuration (zero velocity unless given)."""
+        p, cid = self.p, self.client
+        R_root = _quat_to_matrix(*q_pin[3:7])
+        pos_in = q_pin[:3] + R_root @ self.base_inertial_pos_in_root
+        quat_in = _matrix_to_quat(R_root @ self.R_root_inertial)
+        p.resetBasePositionAndOrientation(self.robot, pos_in.tolist(), quat_in.tolist(), physicsClientId=cid)
+        if v_pin is None:
+            v_pin = np.zeros(self.model.nv)
+        v_root_world = R_root @ v_pin[:3]
+        w_world = R_root @ v_pin[3:6]
+        v_in_world = v_root_world + np.cross(w_world, pos_in - q_pin[:3])
+        p.resetBaseVelocity(self.robot, v_in_world.tolist(), w_world.tolist(), physicsClientId=cid)
+        for name, idx, iq, iv in zip(self.joint_names, self.pb_joint_indices, self.pin_q_indices, self.pin_v_indices):
+            p.resetJointState(self.robot, idx, float(q_pin[iq]), float(v_pin[iv]), physicsClientId=cid)
+
+    def set_joint_targets(self, joint_positions: np.ndarray) -> None:
+        """Position-control targets for the actuated joints, in pinocchio joint order
+        (``q_pin[7:]`` ordering), motor forces = URDF effort limits."""
+        self.p.setJointMotorControlArray(
+            self.robot, self.pb_joint_indices, self.p.POSITION_CONTROL,
+            targetPositions=[float(x) for x in joint_positions],
+            forces=self._forces, positionGains=self._position_gains, velocityGains=self._velocity_gains,
+            physicsClientId=self.client,
+        )
+
+    def apply_force(self, force_in_world_n: np.ndarray, point_in_world_m: np.ndarray, link: str | None = None) -> None:
+        """Apply a world-frame force at a world point on ``link`` (base link if None) for the
+        next step (PyBullet clears external forces after each step)."""
+        idx = -1 if link is None else self.link_index_of(link)
+        self.p.applyExternalForce(self.robot, idx, [float(f) for f in force_in_world_n],
+                                  [float(x) for x in point_in_world_m], self.p.WORLD_FRAME,
+                                  physicsClientId=self.client)
+
+    def link_index_of(self, link: str) -> int:
+        if link not in self.link_index:
+            raise RobotModelError(f"robot has no link {link!r}")
+        return self.link_index[link]
+
+    def step(self) -> None:
+        """Advance the physics by one time step."""
+        self.p.stepSimulation(physicsClientId=self.client)
+        self.step_count += 1
+        self.time_s = self.step_count * self.settings.dt_s
+
+    def read(self, q_out: np.ndarray, v_out: np.ndarray) -> None:
+        """Write the pinocchio configuration and velocity (root frame, local velocities) of
+        the simulated robot into ``q_out`` (nq,) and ``v_out`` (nv,)."""
+        p, cid, robot = self.p, self.client, self.robot
+        pos, quat = p.getBasePositionAndOrientation(robot, physicsClientId=cid)
+        lin, ang = p.getBaseVelocity(robot, physicsClientId=cid)
+        R_in = _quat_to_matrix(*quat)
+        R_root = R_in @ self.R_root_inertial.T
+        offset_world = R_root @ self.base_inertial_pos_in_root
+        q_out[:3] = np.asarray(pos) - offset_world
+        q_out[3:7] = _matrix_to_quat(R_root)
+        w = np.asarray(ang)
+        o = offset_world
+        v_root = np.array([lin[0] - (ang[1] * o[2] - ang[2] * o[1]),
+                           lin[1] - (ang[2] * o[0] - ang[0] * o[2]),
+                           lin[2] - (ang[0] * o[1] - ang[1] * o[0])])
+        v_out[:3] = R_root.T @ v_root
+        v_out[3:6] = R_root.T @ w
+        states = p.getJointStates(robot, self.pb_joint_indices, physicsClientId=cid)
+        q_out[self.pin_q_indices] = [s[0] for s in states]
+        v_out[self.pin_v_indices] = [s[1] for s in states]
+
+    def ankle_wrenches(self) -> tuple[np.ndarray, np.ndarray]:
+        """Raw ankle sensor readouts, rows (left, right): reaction wrench (6,) in world space
+        and applied motor torque (scalar) -> arrays (2, 6) and (2,)."""
+        states = self.p.getJointStates(self.robot, self._ankle_order, physicsClientId=self.client)
+        return (np.array([s[2] for s in states], dtype=float),
+                np.array([s[3] for s in states], dtype=float))
+
+    def foot_contacts(self) -> dict[str, list[tuple[float, float, float, float, np.ndarray]]]:
+        """Contact points between each foot and the floor: per side a list of
+        (x, y, z, normal_force_n, force_on_foot_in_world_n (3-tuple))."""
+        out: dict[str, list] = {"left": [], "right": []}
+        for c in self.p.getContactPoints(self.robot, self.plane, physicsClientId=self.client):
+            side = self._foot_side_of_link.get(c[3])
+            if side is None:
+                continue
+            fn, n, f1, d1, f2, d2 = c[9], c[7], c[10], c[11], c[12], c[13]
+            # force of the floor on the foot: normal on B points from B (plane) to A (robot)
+            f = (fn * n[0] + f1 * d1[0] + f2 * d2[0],
+                 fn * n[1] + f1 * d1[1] + f2 * d2[1],
+                 fn * n[2] + f1 * d1[2] + f2 * d2[2])
+            pos = c[6]
+            out[side].append((pos[0], pos[1], pos[2], fn, f))
+        return out
+
+    def other_contacts(self) -> list[int]:
+        """Links other than the feet touching the floor (a fall indicator)."""
+        return sorted({c[3] for c in self.p.getContactPoints(self.robot, self.plane, physicsClientId=self.client)
+                       if c[3] not in self._foot_side_of_link})
+
+    def link_pose(self, link: str) -> np.ndarray:
+        """World pose (4x4) of a link's URDF frame as PyBullet sees it."""
+        p = self.p
+        idx = self.link_index_of(link)
+        if idx == -1:
+            pos, quat = p.getBasePositionAndOrientation(self.robot, physicsClientId=self.client)
+            R_in = _quat_to_matrix(*quat)
+            R = R_in @ self.R_root_inertial.T
+            T = np.eye(4)
+            T[:3, :3] = R
+            T[:3, 3] = np.asarray(pos) - R @ self.base_inertial_pos_in_root
+            return T
+        st = p.getLinkState(self.robot, idx, computeForwardKinematics=True, physicsClientId=self.client)
+        T = np.eye(4)
+        T[:3, :3] = _quat_to_matrix(*st[5])
+        T[:3, 3] = st[4]
+        return T
+
+    def close(self) -> None:
+        if self.client is not None and self.p.isConnected(self.client):
+            self.p.disconnect(self.client)
+        self.client = None
+
+    def __del__(self) -> None:  # pragma: no cover - best effort
+        try:
+            self.close()
+        except Exception:
+            pass
+
+
+def rotation_tilt_rad(R: np.ndarray) -> float:
+    """Angle between a frame's z axis and the world vertical [rad]."""
+    return float(math.acos(max(-1.0, min(1.0, float(R[2, 2])))))
