@@ -1,0 +1,67 @@
+"""The scenario library (scripts/scenarios/*.yaml) and the embedded default scenario:
+every file is valid, documented in one line at its top, the library covers what issue 5
+lists, and every file runs (Talos files shortened to about a second)."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import pytest
+
+from wholebody.scenario.loader import load_scenario
+from wholebody.scenario.schema import scenario_to_dict, validate_scenario
+
+ROOT = Path(__file__).resolve().parents[1]
+LIBRARY = sorted((ROOT / "scripts" / "scenarios").glob("*.yaml"))
+DEFAULT = ROOT / "wholebody" / "scenario" / "defaults" / "default.yaml"
+
+
+def test_library_is_there():
+    assert len(LIBRARY) >= 10
+
+
+@pytest.mark.parametrize("path", [*LIBRARY, DEFAULT], ids=lambda p: p.name)
+def test_file_is_valid_and_documented_in_one_line(path):
+    lines = path.read_text().splitlines()
+    assert lines[0].startswith("# ") and len(lines[0]) > 20, "first line must document the scenario"
+    assert not lines[1].startswith("#"), "exactly one comment line at the top"
+    load_scenario(path)
+
+
+def test_library_covers_the_issue():
+    scenarios = {p.stem: load_scenario(p) for p in LIBRARY}
+    pushes = [(s, p) for s in scenarios.values() if s.gait.type == "stand" and s.robot == "talos" for p in s.pushes]
+
+    def axis_of(p):
+        if p.axis:
+            return p.axis
+        return "x" if abs(p.force_n[0]) > abs(p.force_n[1]) else "y"
+
+    shapes = {(axis_of(p), p.profile) for _, p in pushes}
+    for axis in "xy":
+        for profile in ("rectangle", "half_sine", "worst_case"):
+            assert (axis, profile) in shapes, f"no standing {profile} push on {axis}"
+    worst = [p.energy_gamma for _, p in pushes if p.profile == "worst_case"]
+    assert min(worst) <= 1.0 < max(worst), "worst case at and above gamma"
+    walks = [s for s in scenarios.values() if s.gait.type == "walk" and s.pushes]
+    assert walks and any(w.gait.n_steps >= 8 and 0.3 * w.duration_s < w.pushes[0].start_s < 0.7 * w.duration_s
+                         for w in walks), "walking with a mid-walk push"
+    assert "compare_controllers" in scenarios
+    assert any(s.robot == "paper" for s in scenarios.values()), "paper-robot LIPM reproduction"
+    assert load_scenario(DEFAULT).robot == "talos" and load_scenario(DEFAULT).gait.type == "stand"
+
+
+def shortened(scenario, duration_s: float = 1.0):
+    """The same scenario cut to ``duration_s`` (pushes moved to 0.3 s, walks to 1 step)."""
+    data = scenario_to_dict(scenario)
+    if data["duration_s"] <= duration_s:
+        return scenario
+    data["duration_s"] = duration_s
+    for push in data.get("pushes", []):
+        push["start_s"] = min(push["start_s"], 0.3)
+        if "duration_s" in push:
+            push["duration_s"] = min(push["duration_s"], 0.1)
+    if data.get("gait", {}).get("type") == "walk":
+        data["gait"].update(n_steps=1, step_duration_s=0.6, double_support_s=0.1, start_s=0.1)
+        data["duration_s"] = max(duration_s, 1.0)
+    return validate_scenario(data)

@@ -1,0 +1,7 @@
+# The main job (`wholebody run` with no argument): Talos standing, rigid posture (robust once registered), a lateral worst-case push at 0.9 gamma_y.
+robot: talos
+controller: rigid
+duration_s: 4.0
+gait: {type: stand}
+pushes:
+  - {start_s: 1.0, axis: y, energy_gamma: 0.9, profile: worst_case}
