@@ -71,3 +71,28 @@ def test_missing_file(tmp_path):
 def test_valid_scenario_passes():
     s = load_scenario_text(PUSH + "{start_s: 1.0, duration_s: 0.1, force_n: [0, 10, 0]}\n")
     assert s.duration_s == 2.0 and s.pushes[0].force_n == (0.0, 10.0, 0.0)
+
+
+@pytest.mark.parametrize("name", ["unknown key", "NaN", "force and energy", "YAML syntax error", "zero steps"])
+def test_cli_prints_one_line_and_exits_2(name, tmp_path, capsys):
+    from wholebody.cli import main
+
+    text, message = CASES[name]
+    path = tmp_path / "bad.yaml"
+    path.write_text(text)
+    assert main(["run", str(path)]) == 2
+    captured = capsys.readouterr()
+    assert captured.err == f"error: {message}\n"
+    assert captured.out == ""
+
+
+def test_cli_missing_file_no_traceback(tmp_path):
+    import subprocess
+    import sys
+
+    missing = tmp_path / "missing.yaml"
+    proc = subprocess.run([sys.executable, "-m", "wholebody", "run", str(missing), "--json"],
+                          capture_output=True, text=True, timeout=60)
+    assert proc.returncode == 2
+    assert proc.stderr.splitlines()[-1] == f"error: scenario: file not found: {missing}"
+    assert "Traceback" not in proc.stderr and proc.stdout == ""
