@@ -188,3 +188,17 @@ def simulate_error(lipm: DiscreteLipm, K: object, w: np.ndarray, e0: np.ndarray 
     for k in range(w.shape[0]):
         e[k + 1] = A2 @ e[k] - bw * w[k]
     return e, e @ Kv
+
+
+def zmp_error_response(lipm: DiscreteLipm, K: object, w: np.ndarray) -> np.ndarray:
+    """z[0..N] = K e[k] of (7), (14) from e[0] = 0 for forces w[0..N-1], as a linear filter
+    (scipy.signal.lfilter of the transfer function K (zI - A_2d)^-1 (-B_wd)); same numbers as
+    :func:`simulate_error` (to ~1e-12 relative) but vectorised, for many-seed studies."""
+    from scipy.signal import lfilter, ss2tf
+
+    Kv = as_gain(K)
+    w = np.asarray(w, dtype=float).reshape(-1)
+    num, den = ss2tf(lipm.closed_loop(Kv), -lipm.B_wd, Kv.reshape(1, 2), np.zeros((1, 1)))
+    z = np.zeros(w.size + 1)
+    z[1:] = lfilter(num[0][1:], den, w)  # strictly proper: drop the zero leading coefficient
+    return z
