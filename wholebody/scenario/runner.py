@@ -85,8 +85,10 @@ def run_scenario(scenario: Scenario, *, progress: bool = False, **options: Any) 
 
 
 def run_paper_scenario(scenario: Scenario, *, progress: bool = False, **options: Any) -> RunResult:
-    """LIPM-only run of the paper's robot (branch point for the closed-loop stage)."""
-    raise ScenarioError("robot", "'paper' (LIPM-only run) is not built yet; use robot: talos")
+    """LIPM-only run of the paper's robot (:mod:`wholebody.scenario.lipm_runner`)."""
+    from .lipm_runner import run_paper_scenario as _run_lipm
+
+    return _run_lipm(scenario, progress=progress, **options)
 
 
 # ---------------------------------------------------------------------- pushes

@@ -1,0 +1,341 @@
+"""The validation report (``wholebody report --out DIR``): one Markdown page that runs the
+library's key scenarios and puts the paper's claim next to what the stack measures.
+
+Sections: (1) synthesis, paper vs certified optimum (Theorem 1, certificate (12));
+(2) the LIPM reproduction of Section IV (paper robot, :mod:`wholebody.reproduce`);
+(3) the key full-body scenarios of ``scripts/scenarios``; (4) the theory-to-full-body
+ratios (measured peak ZMP error / the same push on the LIPM); (5) the full-body controller
+comparison (the paper's Tables II/III on the full body); (6) the plots, embedded.
+
+Every number is computed in the run that writes the page; nothing is typed in except the
+paper's printed values, which are labelled as such.
+"""
+
+from __future__ import annotations
+
+import math
+import shlex
+import sys
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any, Callable, Iterable
+
+import numpy as np
+
+from .exceptions import ParameterError
+
+LIBRARY_DIR = Path(__file__).resolve().parent.parent / "scripts" / "scenarios"
+KEY_SCENARIOS = (
+    "worst_case_x_0p9_gamma", "worst_case_y_0p9_gamma", "worst_case_y_2p5_gamma",
+    "stand_push_y_rectangle", "stand_push_y_torso", "walk_8_steps_lateral_push", "paper_lipm_reproduction",
+)
+COMPARE_SCENARIO = "compare_controllers"
+COMPARE_CONTROLLERS = ("robust", "hinf1", "hinf2", "hinf3", "hinf4", "dcm", "rigid")
+PAPER_GAMMA = {"x": 507.5, "y": 305.5}
+"""The paper's printed maximum gammas (Section IV-A)."""
+PAPER_K = {"x": (1.3457, 0.3587), "y": (1.5891, 0.4236)}
+"""The paper's printed robust gains (Section IV-A)."""
+PAPER_TABLES = {
+    "x": {"K": (0.0492, 1.4649, 0.1082), "K_inf,1": (0.0003, 0.0207, 0.4968), "K_inf,2": (0.0017, 0.1030, 0.4806),
+          "K_inf,3": (0.0179, 1.0509, 0.2388), "K_inf,4": (0.0252, 0.5075, 0.1703)},
+    "y": {"K": (0.0193, 0.4917, 0.0572), "K_inf,1": (0.0002, 0.0094, 0.1705), "K_inf,2": (0.0008, 0.0471, 0.1677),
+          "K_inf,3": (0.0087, 0.4833, 0.1003), "K_inf,4": (0.0122, 0.2454, 0.0768)},
+}
+"""The paper's Tables II/III: ||c~||_inf, ||c~||_2, ||z||_inf [m] (LIPM only)."""
+PLOT_NAMES = ("zmp.png", "com.png", "push_force.png", "support_margin.png", "zmp_top_view.png")
+
+
+@dataclass(frozen=True)
+class ReportOptions:
+    """What the report runs.
+
+    Attributes:
+        scenarios: library scenario names (file stems) of section 3.
+        compare_scenario: the scenario run with every controller of section 5 (None: skip).
+        controllers: controllers of section 5; those not registered are listed as not built.
+        max_duration_s: cut every full-body scenario to this duration (None: as written);
+            pushes then start at min(start, 0.3 s), walks take one step.
+        n_seeds: random forces per axis in the LIPM reproduction.
+        all_plots_for: scenarios whose five plots are embedded (others: the ZMP plot only).
+        scenario_dir: where the library lives.
+    """
+
+    scenarios: tuple[str, ...] = KEY_SCENARIOS
+    compare_scenario: str | None = COMPARE_SCENARIO
+    controllers: tuple[str, ...] = COMPARE_CONTROLLERS
+    max_duration_s: float | None = None
+    n_seeds: int = 100
+    all_plots_for: tuple[str, ...] = ("worst_case_y_0p9_gamma",)
+    scenario_dir: Path = LIBRARY_DIR
+
+
+@dataclass
+class _Page:
+    lines: list[str] = field(default_factory=list)
+
+    def add(self, *lines: str) -> None:
+        self.lines.extend(lines)
+
+    def table(self, header: list[str], rows: Iterable[list[str]]) -> None:
+        self.lines.append("| " + " | ".join(header) + " |")
+        self.lines.append("|" + "---|" * len(header))
+        self.lines.extend("| " + " | ".join(r) + " |" for r in rows)
+        self.lines.append("")
+
+
+def _f(value: Any, fmt: str = "{:.3f}", scale: float = 1.0) -> str:
+    if value is None or (isinstance(value, float) and not math.isfinite(value)):
+        return "n/a"
+    return fmt.format(float(value) * scale)
+
+
+def shorten(scenario: Any, duration_s: float) -> Any:
+    """The scenario cut to ``duration_s`` (pushes at min(start, 0.3 s), 0.1 s long; walks one step)."""
+    from .scenario.schema import scenario_to_dict, validate_scenario
+
+    data = scenario_to_dict(scenario)
+    if data["duration_s"] <= duration_s:
+        return scenario
+    data["duration_s"] = duration_s
+    for push in data.get("pushes", []):
+        push["start_s"] = min(push["start_s"], 0.3)
+        if "duration_s" in push:
+            push["duration_s"] = min(push["duration_s"], 0.1)
+    if data.get("gait", {}).get("type") == "walk":
+        data["gait"].update(n_steps=1, step_duration_s=0.6, double_support_s=0.1, start_s=0.1)
+        data["duration_s"] = max(duration_s, 1.0)
+    return validate_scenario(data)
+
+
+def _load(name: str, options: ReportOptions) -> Any:
+    from .scenario.loader import load_scenario
+
+    path = Path(options.scenario_dir) / f"{name}.yaml"
+    if not path.is_file():
+        raise ParameterError("scenarios", f"no library scenario {name!r} ({path} not found)")
+    scenario = load_scenario(path)
+    if options.max_duration_s is not None and scenario.robot == "talos":
+        scenario = shorten(scenario, options.max_duration_s)
+    return scenario
+
+
+def com_tracking_errors(ts: dict[str, np.ndarray], axis: int) -> tuple[float, float]:
+    """(||c~||_inf, ||c~||_2) of the measured CoM vs the reference on one axis, the paper's
+    Tables II/III definitions on 1 ms samples (2-norm = sqrt(sum of squares), no dt)."""
+    e = np.asarray(ts["com_meas_m"], dtype=float)[:, axis] - np.asarray(ts["com_ref_m"], dtype=float)[:, axis]
+    e = e[np.isfinite(e)]
+    if e.size == 0:
+        return float("nan"), float("nan")
+    return float(np.max(np.abs(e))), float(np.linalg.norm(e))
+
+
+def _ratio(summary: dict, axis: str, key: str) -> float | None:
+    z = (summary.get("zmp") or {}).get(axis) or {}
+    value, sigma = z.get(key), z.get("sigma_m")
+    if value is None or not sigma:
+        return None
+    return float(value) / float(sigma)
+
+
+def _synthesis_section(page: _Page) -> dict:
+    from .lipm import discretize
+    from .params import load_robot_params
+    from .synthesis import gamma_certified, synthesize_robust
+
+    page.add("## 1. Synthesis: the paper's gains vs the certified optimum (Theorem 1)", "")
+    page.add("gamma certified = sigma / sqrt(K X K^T) from the Lyapunov certificate (12), computed "
+             "independently of the SDP solver; the paper's values are its printed numbers.", "")
+    out: dict = {}
+    rows = []
+    paper = load_robot_params("paper")
+    lipm = discretize(paper)
+    for axis in ("x", "y"):
+        sigma = paper.sigma_x_m if axis == "x" else paper.sigma_y_m
+        r = synthesize_robust(paper, axis)
+        g_paper_K = gamma_certified(list(PAPER_K[axis]), lipm, sigma)
+        out[("paper", axis)] = r
+        rows.append(["paper (Table I)", axis, f"{sigma:.3f}", f"[{PAPER_K[axis][0]:.4f}, {PAPER_K[axis][1]:.4f}]",
+                     f"{PAPER_GAMMA[axis]:.1f}", f"{g_paper_K:.1f}", f"[{r.K[0]:.4f}, {r.K[1]:.4f}]",
+                     f"{r.gamma_max:.1f}", f"{r.gamma_certified:.1f}", f"{r.gamma_certified / PAPER_GAMMA[axis]:.3f}"])
+    try:
+        from .body import load_robot_model
+
+        talos = load_robot_model("talos").robot_params()
+        for axis in ("x", "y"):
+            r = synthesize_robust(talos, axis)
+            out[("talos", axis)] = r
+            rows.append(["talos (from the model)", axis, f"{r.sigma_m:.3f}", "--", "--", "--",
+                         f"[{r.K[0]:.4f}, {r.K[1]:.4f}]", f"{r.gamma_max:.1f}", f"{r.gamma_certified:.1f}", "--"])
+    except Exception as exc:  # the full-body model is optional for this section
+        page.add(f"(Talos synthesis skipped: {exc})", "")
+    page.table(["robot", "axis", "sigma [m]", "paper K", "paper gamma", "gamma certified (paper K)",
+                "optimum K (this)", "gamma max (LMI)", "gamma certified (optimum)", "optimum / paper gamma"], rows)
+    return out
+
+
+def _lipm_section(page: _Page, out_dir: Path, options: ReportOptions) -> None:
+    from .params import load_robot_params
+    from .reproduce import reproduce, summary_dict, write_outputs
+
+    page.add("## 2. LIPM reproduction of Section IV (paper robot)", "")
+    rep = reproduce(load_robot_params("paper"), n_seeds=options.n_seeds)
+    written = write_outputs(rep, out_dir / "lipm")
+    s = summary_dict(rep)
+    rows = []
+    for axis in ("x", "y"):
+        a = s["axes"][axis]
+        wc, rnd, frac = a["worst_case_peak_over_sigma"], a["random_max_peak_over_sigma"], a["random_fraction_exceeding_sigma"]
+        rows.append([axis, f"{a['gamma_certified']:.1f}", f"{wc['1gamma']:.4f}", f"{wc['2gamma']:.4f}",
+                     f"{rnd['1gamma']:.4f}", f"{frac['2gamma']:.2f}", str(a["random_n_seeds"])])
+    page.table(["axis", "gamma certified", "worst case 1 gamma: peak / sigma", "worst case 2 gamma: peak / sigma",
+                f"random forces at gamma: max peak / sigma", "random at 2 gamma: fraction > sigma", "seeds"], rows)
+    for axis in ("x", "y"):
+        a = s["axes"][axis]
+        tables = a.get("tables") or {"": a.get("table", [])}
+        for dist, table in tables.items():
+            what = f", disturbance `{dist}`" if dist else ""
+            page.add(f"Table {'II' if axis == 'x' else 'III'} analog ({axis}-axis{what}): this stack; the paper's "
+                     "printed values (its own, unpublished disturbance) beside it.", "")
+            rows = []
+            for t in table:
+                key = None
+                if t["controller"].startswith("K (this"):
+                    key = "K"
+                elif t["controller"].startswith("K_inf,") and "(this)" in t["controller"]:
+                    key = t["controller"].split(" ")[0]
+                p = PAPER_TABLES[axis].get(key) if key else None
+                rows.append([t["controller"], f"{t['com_error_inf_m']:.4f}", f"{t['com_error_l2_m']:.4f}",
+                             f"{t['zmp_error_inf_m']:.4f}", "yes" if t["inside_support"] else "NO",
+                             f"{t['gamma_certified']:.1f}",
+                             *([f"{v:.4f}" for v in p] if p else ["--", "--", "--"])])
+            page.table(["controller", "||c~||_inf [m]", "||c~||_2 [m]", "||z||_inf [m]", "ZMP in support",
+                        "gamma certified", "paper ||c~||_inf", "paper ||c~||_2", "paper ||z||_inf"], rows)
+    for path in written:
+        if path.suffix == ".png":
+            page.add(f"![{path.stem}](lipm/{path.name})", "")
+
+
+def _run(scenario: Any, progress: bool) -> Any:
+    from .scenario.runner import run_scenario
+
+    return run_scenario(scenario, progress=progress)
+
+
+def _write_plots(result: Any, run_dir: Path, names: tuple[str, ...]) -> list[str]:
+    from .record.plots import write_plots
+    from .record.run_dir import canonical_json, split_summary
+
+    run_dir.mkdir(parents=True, exist_ok=True)
+    summary, _ = split_summary(dict(result.summary))
+    (run_dir / "summary.json").write_text(canonical_json(summary))
+    paths = write_plots(result.timeseries, summary, dict(result.metadata), run_dir)
+    keep = [p for p in paths if p.name in names]
+    for p in paths:
+        if p.name not in names:
+            p.unlink()
+    return [p.name for p in keep]
+
+
+def _scenarios_section(page: _Page, out_dir: Path, options: ReportOptions, log: Callable[[str], None],
+                       progress: bool) -> dict:
+    page.add("## 3. Full-body scenarios (Talos in PyBullet) and the paper robot through the runner", "")
+    if options.max_duration_s is not None:
+        page.add(f"Shortened report: Talos scenarios cut to {options.max_duration_s:g} s "
+                 "(pushes at min(start, 0.3 s), walks one step); not the library's full runs.", "")
+    results: dict = {}
+    rows, ratio_rows = [], []
+    for name in options.scenarios:
+        scenario = _load(name, options)
+        log(f"report: running {name} ({scenario.robot}, {scenario.controller}, {scenario.duration_s:g} s)")
+        try:
+            result = _run(scenario, progress)
+        except ParameterError as exc:
+            rows.append([name, scenario.robot, scenario.controller, f"not run: {exc}"] + ["--"] * 7)
+            continue
+        results[name] = result
+        s = result.summary
+        rows.append([name, scenario.robot, scenario.controller, "yes" if s.get("fell") else "no",
+                     "yes" if s.get("zmp_left_support") else "no", _f(s.get("min_support_margin_m"), "{:.1f}", 1e3),
+                     _f(_ratio(s, "x", "peak_error_m")), _f(_ratio(s, "y", "peak_error_m")),
+                     _f(_ratio(s, "x", "lipm_peak_error_m")), _f(_ratio(s, "y", "lipm_peak_error_m")),
+                     _f(s.get("realtime_factor"), "{:.2f}")])
+        for axis in ("x", "y"):
+            full, lipm = _ratio(s, axis, "peak_error_m"), _ratio(s, axis, "lipm_peak_error_m")
+            cmd = ((s.get("zmp") or {}).get(axis) or {}).get("commanded_vs_measured_rms_m")
+            axes_pushed = {p.axis for p in scenario.pushes if p.axis} | {
+                "xy"[int(abs(p.force_n[1]) > abs(p.force_n[0]))] for p in scenario.pushes if p.force_n}
+            if axis in axes_pushed and full is not None and lipm:
+                ratio_rows.append([name, axis, f"{lipm:.3f}", f"{full:.3f}", f"{full / lipm:.3f}",
+                                   _f(cmd, "{:.2f}", 1e3)])
+        names = PLOT_NAMES if name in options.all_plots_for else ("zmp.png",)
+        for png in _write_plots(result, out_dir / "runs" / name, names):
+            results.setdefault("_plots", []).append((name, png))
+    page.table(["scenario", "robot", "controller", "fell", "ZMP left support", "min margin [mm]",
+                "peak err x / sigma", "peak err y / sigma", "LIPM x / sigma", "LIPM y / sigma", "real-time factor"], rows)
+    page.add("## 4. Theory-to-full-body ratios", "",
+             "Peak |measured ZMP - reference| over sigma on the full body, next to the same push and controller on "
+             "the robot's own LIPM (`lipm_peak_error_m` of the runner); ratio > 1: the full body does worse than "
+             "the theory predicts.", "")
+    page.table(["scenario", "axis", "LIPM peak / sigma", "full body peak / sigma", "full body / LIPM",
+                "commanded vs measured ZMP RMS [mm]"], ratio_rows)
+    return results
+
+
+def _compare_section(page: _Page, out_dir: Path, options: ReportOptions, log: Callable[[str], None],
+                     progress: bool) -> None:
+    if not options.compare_scenario:
+        return
+    from .control.registry import available_controllers
+
+    base = _load(options.compare_scenario, options)
+    page.add("## 5. Controller comparison on the full body (paper Tables II/III analog)", "",
+             f"Scenario `{options.compare_scenario}` ({base.duration_s:g} s), same pushes for every controller. "
+             "The paper's claim (LIPM only): the H-infinity designs track the CoM better but their ZMP leaves the "
+             "support, the robust controller keeps it inside.", "")
+    built = set(available_controllers())
+    rows = []
+    for controller in options.controllers:
+        if controller not in built:
+            rows.append([controller, "not built"] + ["--"] * 8)
+            continue
+        log(f"report: comparison, controller {controller}")
+        result = _run(base.model_copy(update={"controller": controller}), progress)
+        s, ts = result.summary, result.timeseries
+        cx, cy = com_tracking_errors(ts, 0), com_tracking_errors(ts, 1)
+        rows.append([controller, _f(_ratio(s, "x", "peak_error_m")), _f(_ratio(s, "y", "peak_error_m")),
+                     _f(s.get("min_support_margin_m"), "{:.1f}", 1e3), _f(cx[0], "{:.4f}"), _f(cx[1], "{:.4f}"),
+                     _f(cy[0], "{:.4f}"), _f(cy[1], "{:.4f}"), "yes" if s.get("zmp_left_support") else "no",
+                     "yes" if s.get("fell") else "no"])
+    page.table(["controller", "peak ZMP err x / sigma", "peak ZMP err y / sigma", "min margin [mm]",
+                "||c~_x||_inf [m]", "||c~_x||_2 [m]", "||c~_y||_inf [m]", "||c~_y||_2 [m]", "ZMP left support",
+                "fell"], rows)
+
+
+def write_report(out_dir: str | Path, options: ReportOptions = ReportOptions(), *,
+                 log: Callable[[str], None] = lambda line: None, progress: bool = False,
+                 command: list[str] | None = None) -> Path:
+    """Run everything and write ``out_dir/report.md`` (with ``lipm/`` and ``runs/<name>/`` plots)."""
+    out = Path(out_dir)
+    if out.exists() and not out.is_dir():
+        raise ParameterError("out", f"{out} exists and is not a directory")
+    for name in (*options.scenarios, *([options.compare_scenario] if options.compare_scenario else [])):
+        _load(name, options)  # fail on a bad name before the long runs
+    out.mkdir(parents=True, exist_ok=True)
+    from . import __version__
+
+    page = _Page()
+    cmd = " ".join(shlex.quote(a) for a in (command or ["wholebody", "report", "--out", str(out)]))
+    page.add("# wholebody validation report", "",
+             f"Generated by `{cmd}` (wholebody {__version__}, Python {sys.version.split()[0]}). "
+             "Numbers are measured in that run; the paper's printed values are labelled as such.", "")
+    _synthesis_section(page)
+    log("report: LIPM reproduction")
+    _lipm_section(page, out, options)
+    results = _scenarios_section(page, out, options, log, progress)
+    _compare_section(page, out, options, log, progress)
+    page.add("## 6. Plots", "")
+    for name, png in results.get("_plots", []):
+        page.add(f"### {name}: {png[:-4].replace('_', ' ')}", "", f"![{name} {png}](runs/{name}/{png})", "")
+    path = out / "report.md"
+    path.write_text("\n".join(page.lines).rstrip() + "\n")
+    return path
