@@ -29,6 +29,7 @@ from wholebody.exceptions import ScenarioError
 
 WHOLEBODY = [sys.executable, "-m", "wholebody"]
 DT_S = 0.001
+RESUME_DURATION_S = 5.0  # paper cases long enough that the sweep is still running when killed
 
 
 def paper_base(duration_s: float = 2.0) -> dict:
@@ -193,3 +194,223 @@ def test_store_schema_error_rows_and_dedupe(tmp_path):
 def test_flatten_summary():
     assert flatten_summary({"a": {"b": 1, "c": [2.0, {"d": None}]}, "e": True}) == \
         {"a.b": 1, "a.c.0": 2.0, "a.c.1.d": None, "e": True}
+
+
+# ------------------------------------------------------------------------------- execution
+def failing_runner(scenario):
+    """The real runner, except that every hinf1 case raises (module level: picklable)."""
+    if scenario.controller == "hinf1":
+        raise RuntimeError("synthetic failure for hinf1")
+    from wholebody.campaign.executor import default_runner
+    return default_runner(scenario)
+
+
+def worker_killing_runner(scenario):
+    """The real runner, except that the 60 N push at 90 deg SIGKILLs its worker process: once
+    (a marker file remembers it) or, with WB_TEST_KILL_ALWAYS, every time."""
+    force = scenario.pushes[0].force_n
+    if abs(force[1] - 60.0) < 1e-9 and abs(force[0]) < 1e-9:
+        marker = Path(os.environ["WB_TEST_KILL_DIR"]) / f"killed-{os.getpid()}"
+        if os.environ.get("WB_TEST_KILL_ALWAYS") or not any(marker.parent.glob("killed-*")):
+            marker.touch()
+            os.kill(os.getpid(), signal.SIGKILL)
+    from wholebody.campaign.executor import default_runner
+    return default_runner(scenario)
+
+
+@pytest.fixture(scope="module")
+def pool_results(tmp_path_factory):
+    """The direction campaign run on a 2-worker local pool, with the CLI (progress bar, summaries)."""
+    out = tmp_path_factory.mktemp("pool")
+    path = out / "campaign.yaml"
+    path.write_text(yaml.safe_dump(direction_campaign(magnitudes=(20.0, 60.0, 400.0), directions=(0.0, 90.0, 180.0))))
+    proc = subprocess.run(WHOLEBODY + ["sweep", str(path), "--out", str(out), "--workers", "2", "--json"],
+                          capture_output=True, text=True, timeout=240)
+    assert proc.returncode == 0, proc.stderr
+    return out, json.loads(proc.stdout), proc.stderr
+
+
+def test_sweep_writes_one_row_per_case_with_the_run_summary(pool_results):
+    out, report, stderr = pool_results
+    assert report == {**report, "total": 18, "ok": 18, "errors": 0, "not_run": 0, "skipped": 0}
+    assert "18/18" in stderr  # the progress bar reached done/total
+    table = ResultStore(out).read()
+    assert table.num_rows == 18
+    rows = table.to_pylist()
+    for row in rows:
+        assert row["status"] == "ok" and row["wall_time_s"] > 0
+        assert row["controller"] == row["grid.controller"] and row["robot"] == "paper"
+        # paper-sense energy of a 0.1 s rectangle sampled at 1 ms: ||f||_2 = F sqrt(100)
+        assert row["pushes.0.energy_l2"] == pytest.approx(10.0 * row["grid.pushes.0.magnitude_n"], rel=1e-6)
+        assert isinstance(row["fell"], bool) and isinstance(row["zmp_left_support"], bool)
+        assert row["zmp.x.sigma_m"] > 0 and row["zmp.y.sigma_m"] > 0
+    # a rerun skips every stored case
+    proc = subprocess.run(WHOLEBODY + ["sweep", str(out / "campaign.yaml"), "--out", str(out), "--json",
+                                       "--no-summary"], capture_output=True, text=True, timeout=120)
+    assert proc.returncode == 0, proc.stderr
+    assert json.loads(proc.stdout)["skipped"] == 18 and json.loads(proc.stdout)["ok"] == 0
+    assert ResultStore(out).read().num_rows == 18
+
+
+def test_summaries_match_an_independent_count(pool_results):
+    out, _, _ = pool_results
+    rows = ResultStore(out).read().to_pylist()
+    for ctrl in ("robust", "hinf1"):
+        assert (out / f"survival_{ctrl}.png").stat().st_size > 10_000
+    md = (out / "summary.md").read_text()
+    for ctrl in ("robust", "hinf1"):
+        for direction in (0.0, 90.0, 180.0):
+            pts = sorted((r["grid.pushes.0.magnitude_n"], not r["zmp_left_support"]) for r in rows
+                         if r["grid.controller"] == ctrl and r["grid.pushes.0.direction_deg"] == direction)
+            largest = 0.0
+            for mag, inside in pts:
+                if not inside:
+                    break
+                largest = mag
+            assert admissible([(10.0 * m, ok) for m, ok in pts]).energy == pytest.approx(10.0 * largest)
+            assert f"| {ctrl} | {direction:g} | " in md
+
+
+def test_admissible_known_answers():
+    assert admissible([(3.0, True), (1.0, True), (2.0, False), (4.0, True)]).energy == 1.0
+    a = admissible([(1.0, True), (2.0, True)])
+    assert a.energy == 2.0 and a.first_failure is None and a.text() == ">= 2"
+    b = admissible([(1.0, False), (2.0, True)])
+    assert b.energy == 0.0 and b.first_failure == 1.0 and b.text() == "< 1"
+
+
+def test_error_rows_do_not_stop_the_campaign(tmp_path):
+    spec = parse_campaign(direction_campaign(magnitudes=(20.0,), directions=(0.0, 90.0)))
+    cases = expand(spec)
+    report = run_cases(cases, store_for(spec, tmp_path), workers=2, runner=failing_runner)
+    assert (report.ok, report.errors, report.not_run) == (2, 2, 0)
+    rows = ResultStore(tmp_path).read().to_pylist()
+    errors = [r for r in rows if r["status"] == "error"]
+    assert {r["grid.controller"] for r in errors} == {"hinf1"}
+    assert all(r["error"].startswith("RuntimeError: synthetic failure for hinf1") for r in errors)
+    assert all(r["fell"] is None for r in errors)
+    assert all(r["status"] == "ok" and r["fell"] is not None for r in rows if r["grid.controller"] == "robust")
+    # errors are stored, so a rerun skips them ... unless asked to retry them
+    assert run_cases(cases, store_for(spec, tmp_path), workers=1).skipped == 4
+    again = run_cases(cases, store_for(spec, tmp_path), workers=1, retry_errors=True)
+    assert (again.ok, again.skipped) == (2, 2)
+    assert all(r["status"] == "ok" for r in ResultStore(tmp_path).read().to_pylist())
+
+
+def test_a_killed_worker_loses_no_case(tmp_path, monkeypatch):
+    spec = parse_campaign(direction_campaign(magnitudes=(20.0, 60.0), directions=(0.0, 90.0), controllers=("robust",)))
+    cases = expand(spec)
+    kill_dir = tmp_path / "kills"
+    kill_dir.mkdir()
+    monkeypatch.setenv("WB_TEST_KILL_DIR", str(kill_dir))
+    report = run_cases(cases, store_for(spec, tmp_path / "once"), workers=2, runner=worker_killing_runner)
+    assert len(list(kill_dir.glob("killed-*"))) == 1  # a worker really died
+    assert (report.ok, report.errors, report.not_run) == (4, 0, 0)
+    assert ResultStore(tmp_path / "once").read().num_rows == 4
+    # a case that kills its worker every time ends up as an error row; the others are fine
+    monkeypatch.setenv("WB_TEST_KILL_ALWAYS", "1")
+    report = run_cases(cases, store_for(spec, tmp_path / "always"), workers=2, runner=worker_killing_runner)
+    assert (report.ok, report.errors, report.not_run) == (3, 1, 0)
+    (err,) = [r for r in ResultStore(tmp_path / "always").read().to_pylist() if r["status"] == "error"]
+    assert err["error"].startswith("WorkerDied") and err["grid.pushes.0.magnitude_n"] == 60.0
+
+
+def _parts(out: Path) -> list[Path]:
+    return sorted((out / "results.parquet").glob("part-*.parquet")) if (out / "results.parquet").is_dir() else []
+
+
+@pytest.mark.parametrize("sig", [signal.SIGKILL, signal.SIGINT])
+def test_resume_after_a_real_interruption(tmp_path, sig):
+    """Kill the sweep (SIGKILL: driver and workers die at once; SIGINT: Ctrl-C) mid-way, then
+    resume: every stored case is kept as it was, the rest run, nothing is duplicated."""
+    n_mag = 60
+    data = direction_campaign(magnitudes=[float(5 + 5 * k) for k in range(n_mag)], directions=(0.0,),
+                              controllers=("robust",), duration_s=RESUME_DURATION_S)
+    path = tmp_path / "c.yaml"
+    path.write_text(yaml.safe_dump(data))
+    out = tmp_path / "out"
+    proc = subprocess.Popen(WHOLEBODY + ["sweep", str(path), "--out", str(out), "--workers", "1", "--no-summary"],
+                            stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, start_new_session=True)
+    deadline = time.monotonic() + 120
+    while len(_parts(out)) < 3 and proc.poll() is None and time.monotonic() < deadline:
+        time.sleep(0.01)
+    os.killpg(proc.pid, sig)
+    _, stderr = proc.communicate(timeout=60)
+    if sig == signal.SIGINT:
+        assert proc.returncode == 130, stderr
+        assert "interrupted:" in stderr and "Traceback" not in stderr
+    else:
+        assert proc.returncode == -signal.SIGKILL
+    before = {r["case_id"]: r["finished_at_utc"] for r in ResultStore(out).read().to_pylist()}
+    assert 3 <= len(before) < n_mag, "the sweep was not interrupted mid-way"
+    proc = subprocess.run(WHOLEBODY + ["sweep", str(path), "--out", str(out), "--workers", "2", "--json",
+                                       "--no-summary"], capture_output=True, text=True, timeout=240)
+    assert proc.returncode == 0, proc.stderr
+    report = json.loads(proc.stdout)
+    assert report["skipped"] == len(before) and report["ok"] == n_mag - len(before)
+    after = ResultStore(out).read().to_pylist()
+    assert len(after) == n_mag == len({r["case_id"] for r in after})
+    assert {r["case_id"] for r in after} == {c.case_id for c in expand(parse_campaign(data))}
+    kept = {r["case_id"]: r["finished_at_utc"] for r in after if r["case_id"] in before}
+    assert kept == before  # stored cases were not rerun
+
+
+def test_local_cluster_gives_the_same_rows_as_the_pool(pool_results, tmp_path):
+    distributed = pytest.importorskip("distributed")
+    out, _, _ = pool_results
+    spec = load_campaign(out / "campaign.yaml")
+    cases = expand(spec)[:6]
+    with distributed.LocalCluster(n_workers=2, threads_per_worker=1, processes=True,
+                                  dashboard_address=None) as cluster:
+        report = run_cases(cases, store_for(spec, tmp_path), scheduler=cluster.scheduler_address)
+    assert (report.ok, report.errors, report.not_run) == (6, 0, 0)
+    dask_rows = {r["case_id"]: r for r in ResultStore(tmp_path).read().to_pylist()}
+    pool_rows = {r["case_id"]: r for r in ResultStore(out).read().to_pylist()}
+    assert set(dask_rows) == {c.case_id for c in cases}
+    for cid, row in dask_rows.items():
+        for key in ("fell", "zmp_left_support", "zmp.x.peak_error_m", "zmp.y.peak_error_m",
+                    "min_support_margin_m", "pushes.0.energy_l2"):
+            assert row[key] == pool_rows[cid][key], key  # deterministic: same case, same numbers
+
+
+def test_run_case_turns_exceptions_into_error_outcomes():
+    out = run_case("x", {"robot": "paper", "controller": "robust", "duration_s": -1.0})
+    assert out.status == "error" and out.error.startswith("ScenarioError: duration_s")
+
+
+def test_lipm_runner_matches_simulate_tracking_and_the_certified_bound():
+    """The paper runner's scalar loop against wholebody.lipm.simulate_tracking (independent
+    recursion), and the worst-case push at 0.9 gamma giving 0.9 sigma (Theorem 1 is tight)."""
+    import numpy as np
+
+    from wholebody.lipm import discretize, simulate_tracking
+    from wholebody.scenario.lipm_runner import controller_gain, paper_params, run_paper_scenario
+    from wholebody.scenario.schema import validate_scenario
+
+    s = validate_scenario({**paper_base(2.0), "controller": "hinf2",
+                           "pushes": [{"start_s": 0.5, "duration_s": 0.1, "force_n": [30.0, -20.0, 0.0]}]})
+    r = run_paper_scenario(s)
+    lipm = discretize(paper_params())
+    for j, axis in enumerate("xy"):
+        w = r.timeseries["push_force_n"][:, j]
+        ref = simulate_tracking(lipm, controller_gain("hinf2", axis), np.zeros((w.size + 1, 2)), np.zeros(w.size), w)
+        assert np.max(np.abs(ref.u - r.timeseries["zmp_cmd_m"][:, j])) < 1e-12
+        assert r.summary["zmp"][axis]["peak_error_m"] == pytest.approx(np.max(np.abs(ref.z)), abs=1e-12)
+    wc = validate_scenario({**paper_base(5.0), "pushes": [{"start_s": 0.5, "axis": "y", "energy_gamma": 0.9,
+                                                           "profile": "worst_case"}]})
+    z = run_paper_scenario(wc).summary["zmp"]["y"]
+    assert z["peak_error_m"] / z["sigma_m"] == pytest.approx(0.9, rel=1e-6)
+
+
+def test_a_talos_case_runs_through_the_pool(tmp_path):
+    base = {"robot": "talos", "controller": "rigid", "duration_s": 0.3, "gait": {"type": "stand"},
+            "pushes": [{"start_s": 0.1, "duration_s": 0.1, "profile": "rectangle", "force_n": [0.0, 0.0, 0.0]}]}
+    spec = parse_campaign({"base": base, "grid": {"pushes.0.direction_deg": [0.0, 90.0], "pushes.0.magnitude_n": [30.0]}})
+    report = run_cases(expand(spec), store_for(spec, tmp_path), workers=1)
+    rows = ResultStore(tmp_path).read().to_pylist()
+    assert (report.ok, report.errors) == (2, 0), [r["error"] for r in rows]
+    for row in rows:
+        assert row["robot"] == "talos" and row["fell"] is False and row["zmp_left_support"] is False
+        assert row["pushes.0.energy_l2"] == pytest.approx(300.0, rel=1e-6)
+        assert row["realtime_factor"] > 0
+    assert len({r["worker"] for r in rows}) == 1  # one worker process, model loaded once

@@ -13,8 +13,8 @@ Whatever the backend, the driver process writes each finished case (or burst of 
 finished together) to the :class:`~.store.ResultStore` immediately, so an interruption loses
 no finished case; a rerun skips the stored case ids. A case that raises is stored with status
 ``error`` and the exception's type and message; the campaign goes on. A dead local worker
-(killed, segfault) breaks the pool: the pool is restarted and the cases that were in flight are
-retried; a case in flight at two crashes is stored as an error.
+(killed, segfault) breaks the pool: the pool is restarted, the cases that were in flight are
+rerun one at a time, and a case that kills its worker alone is stored as an error.
 """
 
 from __future__ import annotations
@@ -35,9 +35,6 @@ from ..exceptions import DependencyError, ParameterError
 from .case import Case, validate_scenario
 from .spec import CampaignSpec
 from .store import ResultStore, grid_column_type
-
-MAX_CRASHES_PER_CASE = 2
-"""A case in flight at this many local pool crashes is stored as an error."""
 
 
 @dataclass(frozen=True)
@@ -83,8 +80,10 @@ _WARM: dict[str, float] = {}
 """Per-process record of what :func:`warm_up` loaded and how long it took [s]."""
 
 
-def warm_up(robots: Iterable[str] = ()) -> dict[str, float]:
-    """Load once per process what every case needs: the runner module and the robot models.
+def warm_up(robots: Iterable[str] = (), controllers: Iterable[str] = ()) -> dict[str, float]:
+    """Load once per process what every case needs: the runner module, the robot models
+    (:func:`wholebody.body.load_robot_model` caches per process) and, for ``robot: paper``,
+    the controllers' synthesized gains (:func:`wholebody.scenario.lipm_runner.preload`).
 
     Returns the seconds each step took (0 when already loaded in this process).
     """
@@ -99,10 +98,11 @@ def warm_up(robots: Iterable[str] = ()) -> dict[str, float]:
             timings[key] = 0.0
             continue
         t0 = time.perf_counter()
-        preload = getattr(runner, "preload_robot", None)
-        if preload is not None:
-            preload(robot)
-        elif robot != "paper":
+        if robot == "paper":
+            from ..scenario.lipm_runner import preload
+
+            preload(tuple(controllers))
+        else:
             from ..body import load_robot_model
 
             load_robot_model(robot)
@@ -110,10 +110,10 @@ def warm_up(robots: Iterable[str] = ()) -> dict[str, float]:
     return timings
 
 
-def _pool_initializer(robots: tuple[str, ...]) -> None:
+def _pool_initializer(robots: tuple[str, ...], controllers: tuple[str, ...]) -> None:
     signal.signal(signal.SIGINT, signal.SIG_IGN)  # Ctrl-C is the driver's business
     try:
-        warm_up(robots)
+        warm_up(robots, controllers)
     except Exception:  # a failing warm-up resurfaces, per case, as an error row
         pass
 
@@ -197,6 +197,7 @@ def run_cases(
     counts = {"ok": 0, "error": 0}
     by_id = {c.case_id: c for c in cases}
     robots = tuple(sorted({str(c.scenario.get("robot", "")) for c in todo} - {""}))
+    controllers = tuple(sorted({str(c.scenario.get("controller", "")) for c in todo} - {""}))
 
     def record(outcomes: list[CaseOutcome]) -> None:
         rows = []
@@ -217,9 +218,9 @@ def run_cases(
     try:
         if todo:
             if scheduler is not None:
-                _run_dask(todo, scheduler, robots, runner, record)
+                _run_dask(todo, scheduler, (robots, controllers), runner, record)
             else:
-                _run_pool(todo, workers, robots, runner, record)
+                _run_pool(todo, workers, (robots, controllers), runner, record)
         finished = True
     finally:
         ran = counts["ok"] + counts["error"]
@@ -231,27 +232,38 @@ def run_cases(
     return report
 
 
-def _run_pool(todo: list[Case], workers: int, robots: tuple[str, ...],
+def _run_pool(todo: list[Case], workers: int, warm: tuple[tuple[str, ...], tuple[str, ...]],
               runner: Callable[[Any], Any] | None,
               record: Callable[[list[CaseOutcome]], None]) -> None:
+    """Local pool loop. A dead worker breaks the whole pool: the cases then in flight become
+    suspects, each rerun alone in a fresh pool; a suspect that kills its worker alone is the
+    culprit and is stored as an error row, the others run normally."""
     queue = list(reversed(todo))  # pop() from the end keeps campaign order
-    crashes: dict[str, int] = {}
+    suspects: list[Case] = []
     window = 2 * workers
-    while queue:
-        pool = ProcessPoolExecutor(max_workers=workers, initializer=_pool_initializer, initargs=(robots,))
+    while queue or suspects:
+        pool = ProcessPoolExecutor(max_workers=workers, initializer=_pool_initializer, initargs=warm)
         in_flight: dict[Any, Case] = {}
+        isolated = False
         broken = False
         try:
-            while (queue or in_flight) and not broken:
-                while queue and len(in_flight) < window:
-                    case = queue.pop()
-                    in_flight[pool.submit(run_case, case.case_id, case.scenario, runner)] = case
+            while (queue or suspects or in_flight) and not broken:
+                if suspects:
+                    if not in_flight:  # a suspect runs alone once the others are done
+                        case = suspects.pop()
+                        in_flight[pool.submit(run_case, case.case_id, case.scenario, runner)] = case
+                        isolated = True
+                else:
+                    isolated = False
+                    while queue and len(in_flight) < window:
+                        case = queue.pop()
+                        in_flight[pool.submit(run_case, case.case_id, case.scenario, runner)] = case
                 done, _ = wait(in_flight, return_when=FIRST_COMPLETED)
                 outcomes = []
                 for fut in done:
                     exc = fut.exception()
                     if isinstance(exc, BrokenProcessPool):
-                        broken = True  # stays in in_flight: counted as a crash below
+                        broken = True  # stays in in_flight: handled below
                         continue
                     case = in_flight.pop(fut)
                     if exc is not None:  # e.g. an unpicklable result
@@ -267,19 +279,13 @@ def _run_pool(todo: list[Case], workers: int, robots: tuple[str, ...],
         if not broken:
             pool.shutdown(wait=True)
             continue
-        # A worker died: every case still in flight may be the culprit.
         _terminate(pool)
-        lost: list[CaseOutcome] = []
-        for case in in_flight.values():
-            crashes[case.case_id] = crashes.get(case.case_id, 0) + 1
-            if crashes[case.case_id] >= MAX_CRASHES_PER_CASE:
-                lost.append(CaseOutcome(case.case_id, "error",
-                                        f"WorkerDied: a worker process died while running this case "
-                                        f"({crashes[case.case_id]} times)", None, 0.0, "driver"))
-            else:
-                queue.append(case)
-        if lost:
-            record(lost)
+        if isolated:
+            (case,) = in_flight.values()
+            record([CaseOutcome(case.case_id, "error", "WorkerDied: the worker process died while running "
+                                "this case alone (after dying once with it in flight)", None, 0.0, "driver")])
+        else:
+            suspects.extend(reversed(list(in_flight.values())))
 
 
 def _terminate(pool: ProcessPoolExecutor) -> None:
@@ -293,7 +299,7 @@ def _terminate(pool: ProcessPoolExecutor) -> None:
         proc.join(timeout=5)
 
 
-def _run_dask(todo: list[Case], scheduler: Any, robots: tuple[str, ...],
+def _run_dask(todo: list[Case], scheduler: Any, warm: tuple[tuple[str, ...], tuple[str, ...]],
               runner: Callable[[Any], Any] | None,
               record: Callable[[list[CaseOutcome]], None]) -> None:
     try:
@@ -305,7 +311,7 @@ def _run_dask(todo: list[Case], scheduler: Any, robots: tuple[str, ...],
     own = not isinstance(scheduler, Client)
     client = Client(scheduler) if own else scheduler
     try:
-        client.register_plugin(_warm_up_plugin(robots), name="wholebody-warm-up")
+        client.register_plugin(_warm_up_plugin(*warm), name="wholebody-warm-up")
         token = uuid.uuid4().hex[:8]
         by_key: dict[str, Case] = {}
         futures = []
@@ -334,18 +340,19 @@ def _run_dask(todo: list[Case], scheduler: Any, robots: tuple[str, ...],
             client.close()
 
 
-def _warm_up_plugin(robots: tuple[str, ...]) -> Any:
+def _warm_up_plugin(robots: tuple[str, ...], controllers: tuple[str, ...]) -> Any:
     """A Dask worker plugin that runs :func:`warm_up` once per worker process."""
     from distributed.diagnostics.plugin import WorkerPlugin
 
     class WarmUp(WorkerPlugin):
-        def __init__(self, robots: tuple[str, ...]) -> None:
+        def __init__(self, robots: tuple[str, ...], controllers: tuple[str, ...]) -> None:
             self.robots = robots
+            self.controllers = controllers
 
         def setup(self, worker: Any) -> None:
             try:
-                warm_up(self.robots)
+                warm_up(self.robots, self.controllers)
             except Exception:  # resurfaces per case as an error row
                 pass
 
-    return WarmUp(robots)
+    return WarmUp(robots, controllers)
