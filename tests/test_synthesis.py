@@ -162,3 +162,13 @@ def test_worst_case_attains_sigma(params, lipm):
         worst_case_disturbance(r.K, lipm, -1.0)
     with pytest.raises(CertificateError, match="not Schur stable"):
         worst_case_disturbance([0.5, 0.1], lipm, 1.0)
+
+
+def test_continuous_time_limit_closed_form():
+    # T -> 0: the optimum is ZMP feedback on the DCM error, K = 2 [1, 1/omega0], and the continuous
+    # energy bound is sigma m omega0^(3/2) / sqrt(2) (minimise k^2 / (2 m^2 omega0^3 (k - 1)) over k).
+    p = RobotParams("fine", 50.0, 0.697, 0.11, 0.06, dt_s=1e-4)
+    r = synthesize_robust(p, "x")
+    w0 = p.omega0
+    np.testing.assert_allclose(r.K, [2.0, 2.0 / w0], rtol=1e-3)
+    assert r.gamma_certified * math.sqrt(p.dt_s) == pytest.approx(0.11 * 50.0 * w0**1.5 / math.sqrt(2), rel=1e-3)
