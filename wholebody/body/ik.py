@@ -1,6 +1,6 @@
 """Whole-body inverse kinematics with PlaCo's KinematicsSolver.
 
-Targets: whole-body CoM position, both sole poses (hard constraints), trunk orientation
+Targets: whole-body CoM position (soft, weight 100), both sole poses (hard constraints), trunk orientation (soft, 1)
 and a weak posture regularisation towards the reference posture. Each :meth:`WholeBodyIK.solve`
 call runs ``update_kinematics()`` then ``solve(True)`` (one QP step of differential IK,
 applied to PlaCo's state); call it once per control step at 1 kHz for slowly varying
@@ -41,7 +41,7 @@ class WholeBodyIK:
     """
 
     def __init__(self, model: "RobotModel", q_init: np.ndarray | None = None, *,
-                 com_weight: float = 1.0, trunk_weight: float = 1.0, posture_weight: float = 1e-3) -> None:
+                 com_weight: float = 100.0, trunk_weight: float = 1.0, posture_weight: float = 1e-3) -> None:
         placo = _placo()
         self.model = model
         self.robot = placo.RobotWrapper(str(placo_urdf_path(model.assets)), placo.Flags.ignore_collisions)
@@ -66,7 +66,7 @@ class WholeBodyIK:
         self.trunk_task = self.solver.add_orientation_task(model.trunk_frame, eye[:3, :3])
         self.trunk_task.configure("trunk", "soft", trunk_weight)
         self.posture_task = self.solver.add_joints_task()
-        self.posture_task.set_joints(model.joints_to_dict(model.q_reference))
+        self.posture_task.set_joints(model.joints_to_dict(q0))  # regularise toward the initial posture
         self.posture_task.configure("posture", "soft", posture_weight)
 
     def set_configuration(self, q_pin: np.ndarray) -> None:

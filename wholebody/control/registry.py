@@ -23,6 +23,12 @@ _FACTORIES: dict[str, Factory] = {}
 
 LAZY_FACTORIES: dict[str, str] = {
     "rigid": "wholebody.control.rigid:RigidController",
+    "robust": "wholebody.control.tracking_controller:make_robust",
+    "hinf1": "wholebody.control.tracking_controller:make_hinf1",
+    "hinf2": "wholebody.control.tracking_controller:make_hinf2",
+    "hinf3": "wholebody.control.tracking_controller:make_hinf3",
+    "hinf4": "wholebody.control.tracking_controller:make_hinf4",
+    "dcm": "wholebody.control.tracking_controller:make_dcm",
 }
 """name -> "module:callable" imported on first use."""
 

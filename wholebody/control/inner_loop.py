@@ -1,0 +1,187 @@
+"""Inner ZMP loop: realise the commanded ZMP u of (6) on a position-controlled humanoid.
+
+A stiffly position-controlled robot does not behave like the LIPM (1): a push goes into the
+ground reaction instead of accelerating the CoM. The inner loop makes it behave like one by
+commanding the CoM that the LIPM would have under the ZMP u and the *physical* external
+force, estimated from the measured momentum:
+
+* force observer (momentum based)
+      f_raw = m omega0^2 (p_meas - c_meas) + m cdd_meas,  cdd_meas by differencing the
+      measured CoM velocity; f_hat = first-order low-pass of f_raw (``observer_cutoff_hz``).
+  This is (1) solved for f with the measured ZMP and CoM. (An observer built from the
+  *commanded* CoM and the model ZMP is unstable on the simulated robot: a lightly damped
+  contact mode near 15 Hz sits between commanded CoM and measured ZMP.)
+* commanded CoM: the LIPM (1) driven by u and f_hat,
+      cdd_cmd = omega0^2 (c_cmd - u) + f_hat / m,
+  integrated at T, plus a ZMP damping velocity
+      c_cmd_dot = cd_cmd + k_z (p_meas - u)
+  that moves the CoM toward the side where the measured ZMP is in excess (``k_z_per_s``).
+* u is clamped to the support polygon shrunk by ``support_margin_m`` before use.
+
+Per axis the loop is the same; everything here is vectorised over (x, y). Pure numpy.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+
+from ..exceptions import ParameterError
+from ..gait import support_region as polygon
+
+
+GUARDS = ("none", "freeze", "return")
+"""Capture guards: what the inner loop does once the ankles cannot capture (see step)."""
+
+
+@dataclass(frozen=True)
+class InnerLoopGains:
+    """Gains of the inner ZMP loop (documented in docs/closed_loop.md).
+
+    Attributes:
+        observer_cutoff_hz: cut-off of the first-order low-pass on the force observer [Hz].
+        k_z_per_s: ZMP damping gain k_z [1/s].
+        support_margin_m: u is clamped to the support polygon shrunk by this [m].
+    """
+
+    observer_cutoff_hz: float = 40.0
+    k_z_per_s: float = 1.0
+    support_margin_m: float = 0.01
+    guard: str = "none"
+    guard_return_rate_per_s: float = 2.0
+    guard_hold_s: float = 0.3
+
+    def __post_init__(self) -> None:
+        for name in ("observer_cutoff_hz", "support_margin_m"):
+            v = getattr(self, name)
+            if not math.isfinite(v) or v <= 0:
+                raise ParameterError(name, f"must be a finite positive number, got {v!r}")
+        if self.guard not in GUARDS:
+            raise ParameterError("guard", f"must be one of {', '.join(GUARDS)}, got {self.guard!r}")
+        if not math.isfinite(self.k_z_per_s) or self.k_z_per_s < 0:
+            raise ParameterError("k_z_per_s", f"must be finite and >= 0, got {self.k_z_per_s!r}")
+
+
+@dataclass(frozen=True)
+class InnerLoopOutput:
+    """One step of the inner loop.
+
+    Attributes:
+        com_cmd_in_world_m: commanded horizontal CoM c_cmd (x, y) [m].
+        com_vel_cmd_in_world_mps: commanded CoM velocity [m/s].
+        zmp_cmd_in_world_m: the ZMP u actually commanded, after clamping (x, y) [m].
+        force_hat_in_world_n: observed horizontal external force f_hat [N].
+        saturated: True if u had to be clamped into the shrunk support polygon.
+        guard_active: True while the capture guard has stopped yielding.
+    """
+
+    com_cmd_in_world_m: np.ndarray
+    com_vel_cmd_in_world_mps: np.ndarray
+    zmp_cmd_in_world_m: np.ndarray
+    force_hat_in_world_n: np.ndarray
+    saturated: bool
+    guard_active: bool = False
+
+
+class ZmpInnerLoop:
+    """Stateful inner loop (see module docstring). Call :meth:`reset` then :meth:`step` every T."""
+
+    def __init__(self, gains: InnerLoopGains, mass_kg: float, omega0: float, dt_s: float) -> None:
+        if mass_kg <= 0 or omega0 <= 0 or dt_s <= 0:
+            raise ParameterError("inner_loop", "mass_kg, omega0 and dt_s must be positive")
+        self.gains = gains
+        self.mass_kg = float(mass_kg)
+        self.omega0 = float(omega0)
+        self.dt_s = float(dt_s)
+        self._alpha = 1.0 - math.exp(-2.0 * math.pi * gains.observer_cutoff_hz * dt_s)
+        self.c_cmd = np.zeros(2)
+        self.cd_cmd = np.zeros(2)
+        self.f_hat = np.zeros(2)
+        self._cd_prev: np.ndarray | None = None
+        self._guard_until_s = -math.inf
+        self._time_s = 0.0
+        self.reference_com_m: np.ndarray | None = None
+        self._hull_key: bytes | None = None
+        self._hull_shrunk: np.ndarray | None = None
+
+    def reset(self, com_in_world_m: np.ndarray, com_vel_in_world_mps: np.ndarray) -> None:
+        """Start from the measured CoM state, zero force estimate."""
+        self.c_cmd = np.asarray(com_in_world_m, dtype=float)[:2].copy()
+        self.cd_cmd = np.asarray(com_vel_in_world_mps, dtype=float)[:2].copy()
+        self.f_hat = np.zeros(2)
+        self._cd_prev = None
+        self._guard_until_s = -math.inf
+        self._time_s = 0.0
+
+    def shrunk_support(self, support_polygon_m: np.ndarray) -> np.ndarray:
+        """The support polygon shrunk by the margin (cached while the polygon is unchanged)."""
+        v = np.asarray(support_polygon_m, dtype=float)
+        key = np.round(v[np.isfinite(v).all(axis=-1)], 6).tobytes()
+        if key != self._hull_key:
+            self._hull_shrunk = polygon.shrink(polygon.clean_vertices(v), self.gains.support_margin_m)
+            self._hull_key = key
+        assert self._hull_shrunk is not None
+        return self._hull_shrunk
+
+    def observe(self, zmp_meas_m: np.ndarray, com_meas_m: np.ndarray, com_vel_meas_mps: np.ndarray) -> np.ndarray:
+        """Update and return f_hat from the measured ZMP and CoM state (momentum observer)."""
+        cd = np.asarray(com_vel_meas_mps, dtype=float)[:2]
+        p = np.asarray(zmp_meas_m, dtype=float)[:2]
+        if self._cd_prev is not None and np.all(np.isfinite(p)):
+            cdd = (cd - self._cd_prev) / self.dt_s
+            f_raw = self.mass_kg * (self.omega0**2 * (p - np.asarray(com_meas_m, dtype=float)[:2]) + cdd)
+            self.f_hat = self.f_hat + self._alpha * (f_raw - self.f_hat)
+        self._cd_prev = cd.copy()
+        return self.f_hat.copy()
+
+    def step(
+        self,
+        zmp_des_m: np.ndarray,
+        zmp_meas_m: np.ndarray,
+        com_meas_m: np.ndarray,
+        com_vel_meas_mps: np.ndarray,
+        support_polygon_m: np.ndarray,
+        *,
+        yield_to_force: bool = True,
+    ) -> InnerLoopOutput:
+        """One period T: clamp u, observe f, integrate the commanded CoM.
+
+        ``yield_to_force=False`` drops f_hat from the commanded CoM dynamics (the robot then
+        resists the push through the ground reaction, like the rigid posture).
+        """
+        hull = self.shrunk_support(support_polygon_m)
+        u, saturated = polygon.clamp(np.asarray(zmp_des_m, dtype=float)[:2], hull)
+        f_hat = self.observe(zmp_meas_m, com_meas_m, com_vel_meas_mps)
+        p = np.asarray(zmp_meas_m, dtype=float)[:2]
+        self._time_s += self.dt_s
+        # capture guard: the ZMP the ankles would need to stop the divergence now is the
+        # DCM xi = c + c_dot/omega0 shifted by the observed force, xi + f_hat/(m omega0^2);
+        # outside the shrunk polygon no ankle ZMP captures -> stop yielding
+        xi_eff = (np.asarray(com_meas_m, dtype=float)[:2] + np.asarray(com_vel_meas_mps, dtype=float)[:2] / self.omega0
+                  + f_hat / (self.mass_kg * self.omega0**2))
+        if self.gains.guard != "none" and polygon.signed_margin(xi_eff, hull) < 0.0:
+            self._guard_until_s = self._time_s + self.gains.guard_hold_s
+        guard = self._time_s <= self._guard_until_s
+        if guard:
+            if self.gains.guard == "freeze":
+                self.cd_cmd = np.zeros(2)
+            else:  # "return": relax the commanded CoM toward the reference
+                ref = self.reference_com_m if self.reference_com_m is not None else u
+                self.cd_cmd = -self.gains.guard_return_rate_per_s * (self.c_cmd - ref)
+            self.c_cmd = self.c_cmd + self.dt_s * self.cd_cmd
+        else:
+            f_used = f_hat if yield_to_force else np.zeros(2)
+            cdd_cmd = self.omega0**2 * (self.c_cmd - u) + f_used / self.mass_kg
+            damping = self.gains.k_z_per_s * (p - u) if np.all(np.isfinite(p)) else np.zeros(2)
+            self.cd_cmd = self.cd_cmd + self.dt_s * cdd_cmd
+            self.c_cmd = self.c_cmd + self.dt_s * (self.cd_cmd + damping)
+        return InnerLoopOutput(
+            com_cmd_in_world_m=self.c_cmd.copy(),
+            com_vel_cmd_in_world_mps=self.cd_cmd.copy(),
+            zmp_cmd_in_world_m=u,
+            force_hat_in_world_n=f_hat,
+            saturated=bool(saturated),
+            guard_active=bool(guard),
+        )

@@ -1,0 +1,131 @@
+"""The closed-loop balance controller: reference (5) -> tracking law (6) -> inner ZMP loop -> body targets.
+
+Per 1 ms step (:meth:`TrackingController.step`):
+
+1. reference at sample k: mu[k], phi[k] (CoM position and velocity satisfying (5) for this
+   robot's LIPM), sole poses and trunk orientation (:mod:`wholebody.gait.walking` for a walk,
+   a constant posture for ``stand``);
+2. the tracking law (6) on the MEASURED CoM state, per axis: u = mu - K (phi - x_hat);
+3. the inner ZMP loop (:mod:`.inner_loop`) realises u on the position-controlled body: u is
+   clamped to the support polygon shrunk by the margin, a momentum observer estimates the
+   external force, and the commanded CoM follows the LIPM under u and that force;
+4. the commanded CoM (at the reference height), the sole and trunk targets go to the IK.
+
+The same class serves ``robust``, ``hinf1``..``hinf4`` and ``dcm``: only K differs
+(:mod:`.robust`). Pure numpy: no simulator import.
+"""
+
+from __future__ import annotations
+
+from typing import Any
+
+import numpy as np
+
+from ..exceptions import ParameterError
+from ..lipm import discretize
+from .inner_loop import InnerLoopGains, ZmpInnerLoop
+from .interface import BodyTargets, ControllerContext, MeasuredState
+from .robust import design_gains
+
+OPTION_NAMES = ("observer_cutoff_hz", "k_z_per_s", "support_margin_m", "guard", "guard_return_rate_per_s",
+                "guard_hold_s", "polygon")
+
+
+class TrackingController:
+    """Controller (6) with gain ``name`` on the full body (see module docstring).
+
+    Options (scenario ``controller_options`` / keyword arguments): the fields of
+    :class:`~wholebody.control.inner_loop.InnerLoopGains`, and ``polygon``: ``"measured"``
+    (clamp u into the measured support polygon; default for standing) or ``"planned"``
+    (the gait's support region; default for walking).
+    """
+
+    def __init__(self, name: str, context: ControllerContext | None = None, **options: Any) -> None:
+        unknown = sorted(set(options) - set(OPTION_NAMES))
+        if unknown:
+            raise ParameterError("controller_options", f"unknown option(s) {unknown} for {name} "
+                                                       f"(allowed: {', '.join(OPTION_NAMES)})")
+        self.name = name
+        self._polygon_mode = options.pop("polygon", None)
+        if self._polygon_mode not in (None, "measured", "planned"):
+            raise ParameterError("controller_options.polygon", "must be 'measured' or 'planned'")
+        self._gains = InnerLoopGains(**options)
+        self._reference: Any = None
+        self._inner: ZmpInnerLoop | None = None
+        self.design = None
+
+    # ------------------------------------------------------------------ run
+    def reset(self, context: ControllerContext, state: MeasuredState) -> BodyTargets:
+        params = context.params
+        self.design = design_gains(self.name, params)
+        self.law = self.design.law
+        self.dt_s = float(context.dt_s)
+        self._reference = build_reference(context, state)
+        if self._polygon_mode is None:
+            self._polygon_mode = "planned" if self._reference.is_walking else "measured"
+        self._inner = ZmpInnerLoop(self._gains, params.mass_kg, params.omega0, self.dt_s)
+        self._inner.reset(state.com_in_world_m, state.com_vel_in_world_mps)
+        self._inner.reference_com_m = self._reference.com_m[0].copy()
+        return self._targets(0, self._reference.com_m[0], None)
+
+    def step(self, state: MeasuredState) -> BodyTargets:
+        inner = self._inner
+        if inner is None:
+            raise ParameterError("controller", "reset() must be called before step()")
+        ref = self._reference
+        k = min(int(round(state.time_s / self.dt_s)), ref.n - 1)
+        c = np.asarray(state.com_in_world_m, dtype=float)
+        cd = np.asarray(state.com_vel_in_world_mps, dtype=float)
+        x_hat = np.array([[c[0], cd[0]], [c[1], cd[1]]])
+        phi = np.array([[ref.com_m[k, 0], ref.com_vel_mps[k, 0]], [ref.com_m[k, 1], ref.com_vel_mps[k, 1]]])
+        u_des = self.law.zmp_command(ref.zmp_m[k], phi, x_hat)
+        if self._polygon_mode == "planned" or len(state.support_polygon_in_world_m) < 3:
+            polygon = ref.support_polygon(k)
+        else:
+            polygon = state.support_polygon_in_world_m
+        inner.reference_com_m = ref.com_m[k]
+        out = inner.step(u_des, state.zmp_in_world_m, c, cd, polygon)
+        self.last = out
+        return self._targets(k, out.com_cmd_in_world_m, out.zmp_cmd_in_world_m)
+
+    def _targets(self, k: int, com_xy: np.ndarray, zmp_cmd: np.ndarray | None) -> BodyTargets:
+        ref = self._reference
+        return BodyTargets(
+            com_in_world_m=np.array([com_xy[0], com_xy[1], ref.com_height_m]),
+            left_sole_in_world=ref.sole_pose("left", k),
+            right_sole_in_world=ref.sole_pose("right", k),
+            trunk_rotation_in_world=ref.trunk_rotation(k),
+            zmp_ref_in_world_m=ref.zmp_m[k].copy(),
+            com_ref_in_world_m=ref.com_m[k].copy(),
+            zmp_cmd_in_world_m=None if zmp_cmd is None else np.array(zmp_cmd),
+        )
+
+
+def build_reference(context: ControllerContext, state: MeasuredState) -> Any:
+    """The reference motion of the scenario's gait for this robot (stand or walk)."""
+    from ..gait.walking import standing_reference, walking_reference
+
+    gait = dict(context.gait)
+    lipm = discretize(context.params)
+    kind = gait.pop("type", "stand")
+    if kind == "stand":
+        return standing_reference(context, lipm)
+    if kind == "walk":
+        return walking_reference(context, lipm, **gait)
+    raise ParameterError("gait.type", f"must be 'stand' or 'walk', got {kind!r}")
+
+
+def factory(name: str):
+    """Registry factory for controller ``name``: ``factory(context, **options)``."""
+    def make(context: ControllerContext | None = None, **options: Any) -> TrackingController:
+        return TrackingController(name, context, **options)
+    make.__name__ = f"make_{name}"
+    return make
+
+
+make_robust = factory("robust")
+make_hinf1 = factory("hinf1")
+make_hinf2 = factory("hinf2")
+make_hinf3 = factory("hinf3")
+make_hinf4 = factory("hinf4")
+make_dcm = factory("dcm")
