@@ -33,7 +33,7 @@ from ..disturbances import (HalfSineProfile, Push, RectangleProfile, SampledProf
                             lipm_equivalent_scale, sample_profile, unit_shape_energy)
 from ..exceptions import ScenarioError
 from ..params import RobotParams
-from ..sim.support import MAX_VERTICES
+from ..sim.support import MAX_VERTICES, padded
 from .schema import PushSpec, Scenario, scenario_to_dict
 from .summary import build_summary
 
@@ -193,35 +193,59 @@ def run_talos_scenario(scenario: Scenario, *, progress: bool = False, sim_settin
                        stop_after_fall_s: float = STOP_AFTER_FALL_S, controller_options: dict | None = None,
                        ) -> RunResult:
     """Full-body run of Talos in PyBullet (see module docstring)."""
-    from ..body.model import load_robot_model
-    from ..sim.backend import PyBulletBackend, SimSettings
-    from ..sim.fall import FallDetector
-    from ..sim.measure import Sensors
-    from ..sim.support import padded
-
-    model = load_robot_model("talos")
-    params = model.robot_params()
-    settings = sim_settings or SimSettings(dt_s=params.dt_s)
-    dt = settings.dt_s
-    n_steps = int(round(scenario.duration_s / dt))
-    q0 = model.half_sitting
-    backend = PyBulletBackend(model, q0, settings)
+    run = TalosRun(scenario, sim_settings=sim_settings, stop_after_fall_s=stop_after_fall_s,
+                   controller_options=controller_options)
     try:
-        sensors = Sensors(model, backend)
+        bar = _progress_bar(progress and scenario.duration_s > 2.0, run.n_steps)
+        t_wall = time.perf_counter()
+        for k in range(run.n_steps):
+            if not run.step(k):
+                break
+            if bar is not None and k % 100 == 99:
+                bar.update(100)
+        wall_s = time.perf_counter() - t_wall
+        if bar is not None:
+            bar.close()
+        return run.result(wall_s)
+    finally:
+        run.close()
+
+
+class TalosRun:
+    """One Talos run, stepped from outside (:meth:`step`), so that benchmarks can time the
+    loop exactly as :func:`run_talos_scenario` runs it."""
+
+    def __init__(self, scenario: Scenario, *, sim_settings: Any = None,
+                 stop_after_fall_s: float = STOP_AFTER_FALL_S, controller_options: dict | None = None,
+                 controller: Any = None) -> None:
+        from ..body.model import load_robot_model
+        from ..sim.backend import PyBulletBackend, SimSettings
+        from ..sim.fall import FallDetector
+        from ..sim.measure import Sensors
+
+        self.scenario = scenario
+        self.model = model = load_robot_model("talos")
+        self.params = params = model.robot_params()
+        self.settings = settings = sim_settings or SimSettings(dt_s=params.dt_s)
+        self.dt = dt = settings.dt_s
+        self.n_steps = n_steps = int(round(scenario.duration_s / dt))
+        self.q0 = q0 = model.half_sitting
+        self.stop_after_fall_s = stop_after_fall_s
+        self.backend = backend = PyBulletBackend(model, q0, settings)
+        self.sensors = Sensors(model, backend)
         for _ in range(int(round(SETTLE_S / dt))):
             backend.step()
         backend.step_count = 0
         backend.time_s = 0.0
-        m0 = sensors.read()
+        m0 = self.sensors.read()
         heights: dict[str | None, float] = {None: float(m0.com_in_world_m[2])}
-        for spec in scenario.pushes:
+        for i, spec in enumerate(scenario.pushes):
             if spec.link is not None and spec.link not in heights:
                 if spec.link not in backend.link_index:
-                    raise ScenarioError(f"pushes.{scenario.pushes.index(spec)}.link",
-                                        f"robot talos has no link {spec.link!r}")
-                heights[spec.link] = _link_com_world(backend, spec.link)[2]
-        pushes = resolve_pushes(scenario, params, n_steps, dt, heights)
-        context = ControllerContext(
+                    raise ScenarioError(f"pushes.{i}.link", f"robot talos has no link {spec.link!r}")
+                heights[spec.link] = float(_link_com_world(backend, spec.link)[2])
+        self.pushes = resolve_pushes(scenario, params, n_steps, dt, heights)
+        self.context = ControllerContext(
             params=params, dt_s=dt, duration_s=scenario.duration_s, joint_names=model.joint_names,
             q_init=q0.copy(), com_init_in_world_m=m0.com_in_world_m.copy(),
             left_sole_init_in_world=m0.sole_in_world["left"].copy(),
@@ -230,112 +254,113 @@ def run_talos_scenario(scenario: Scenario, *, progress: bool = False, sim_settin
             foot_corners_in_sole_m={s: f.corners_in_sole_m.copy() for s, f in model.feet.items()},
             gait=scenario.gait.model_dump(exclude_none=True), seed=scenario.seed,
         )
-        controller = make_controller(scenario.controller, context, **(controller_options or {}))
-        targets = controller.reset(context, _measured_state(m0))
-        ts = _channels(n_steps, model.nq)
-        fall = FallDetector(float(q0[2]))
-        ik = None
-        sent_joints = None
-        push_total = np.zeros((n_steps, 3))
-        for rp in pushes:
-            push_total += rp.samples_n
-        active = np.any(push_total != 0.0, axis=1)
-        onset_point: dict[int, np.ndarray] = {}
-        bar = _progress_bar(progress and scenario.duration_s > 2.0, n_steps)
-        com_prev = m0.com_in_world_m
-        k_end = n_steps
-        stop_at = None
-        t_wall = time.perf_counter()
-        for k in range(n_steps):
-            # 1. pushes for this step
-            if active[k]:
-                for rp in pushes:
-                    f = rp.samples_n[k]
-                    if f[0] == 0.0 and f[1] == 0.0 and f[2] == 0.0:
-                        continue
-                    point = com_prev if rp.push.link is None else _link_com_world(backend, rp.push.link)
-                    backend.apply_force(f, point, rp.push.link)
-                    ts["push_point_m"][k] = point
-                    onset_point.setdefault(rp.index, np.array(point))
-                ts["push_force_n"][k] = push_total[k]
-            # 2. joint targets
-            joints = targets.joint_positions
-            if joints is None:
-                if ik is None:
-                    from ..body.ik import WholeBodyIK
+        self.controller = controller or make_controller(scenario.controller, self.context,
+                                                        **(controller_options or {}))
+        self.targets = self.controller.reset(self.context, _measured_state(m0))
+        self.ts = _channels(n_steps, model.nq)
+        self.fall = FallDetector(float(q0[2]))
+        self.ik = None
+        self._sent_joints = None
+        self.push_total = np.zeros((n_steps, 3))
+        for rp in self.pushes:
+            self.push_total += rp.samples_n
+        self._active = np.any(self.push_total != 0.0, axis=1)
+        self.onset_points: dict[int, np.ndarray] = {}
+        self._com_prev = m0.com_in_world_m
+        self.k_end = n_steps
+        self._stop_at: float | None = None
+        self._last_polygon = None
+        self._last_padded = None
 
-                    ik = WholeBodyIK(model, q0)
-                ik.set_targets(com_in_world_m=targets.com_in_world_m,
-                               left_sole_in_world=targets.left_sole_in_world,
-                               right_sole_in_world=targets.right_sole_in_world,
-                               trunk_rotation_in_world=targets.trunk_rotation_in_world)
-                joints = ik.solve(1)[7:]
-            if joints is not sent_joints:
-                backend.set_joint_targets(joints)
-                sent_joints = joints
-            # 3. physics + sensors
-            backend.step()
-            m = sensors.read()
-            com_prev = m.com_in_world_m
-            _record(ts, k, m, targets, padded)
-            if fall.update(m.time_s, m.base_height_m, m.trunk_tilt_rad) and stop_at is None:
-                stop_at = fall.time_s + stop_after_fall_s
-            if stop_at is not None and m.time_s >= stop_at - 1e-12:
-                k_end = k + 1
-                break
-            # 4. controller
-            targets = controller.step(_measured_state(m))
-            if bar is not None and k % 100 == 99:
-                bar.update(100)
-        wall_s = time.perf_counter() - t_wall
-        if bar is not None:
-            bar.close()
-        if k_end < n_steps:
-            ts = {name: arr[:k_end] for name, arr in ts.items()}
-        metadata = _metadata(model, params, settings, scenario, q0)
+    def step(self, k: int) -> bool:
+        """Run loop iteration ``k``; False when the run should stop (after a fall)."""
+        backend, ts, targets = self.backend, self.ts, self.targets
+        # 1. pushes for this step
+        if self._active[k]:
+            for rp in self.pushes:
+                f = rp.samples_n[k]
+                if f[0] == 0.0 and f[1] == 0.0 and f[2] == 0.0:
+                    continue
+                point = self._com_prev if rp.push.link is None else _link_com_world(backend, rp.push.link)
+                backend.apply_force(f, point, rp.push.link)
+                ts["push_point_m"][k] = point
+                self.onset_points.setdefault(rp.index, np.array(point))
+            ts["push_force_n"][k] = self.push_total[k]
+        # 2. joint targets
+        joints = targets.joint_positions
+        if joints is None:
+            if self.ik is None:
+                from ..body.ik import WholeBodyIK
+
+                self.ik = WholeBodyIK(self.model, self.q0)
+            self.ik.set_targets(com_in_world_m=targets.com_in_world_m,
+                                left_sole_in_world=targets.left_sole_in_world,
+                                right_sole_in_world=targets.right_sole_in_world,
+                                trunk_rotation_in_world=targets.trunk_rotation_in_world)
+            joints = self.ik.solve(1)[7:]
+        if joints is not self._sent_joints:
+            backend.set_joint_targets(joints)
+            self._sent_joints = joints
+        # 3. physics + sensors
+        backend.step()
+        m = self.sensors.read()
+        self._com_prev = m.com_in_world_m
+        self._record(k, m, targets)
+        if self.fall.update(m.time_s, m.base_height_m, m.trunk_tilt_rad) and self._stop_at is None:
+            self._stop_at = self.fall.time_s + self.stop_after_fall_s
+        if self._stop_at is not None and m.time_s >= self._stop_at - 1e-12:
+            self.k_end = k + 1
+            return False
+        # 4. controller
+        self.targets = self.controller.step(_measured_state(m))
+        return True
+
+    def result(self, wall_s: float) -> RunResult:
+        ts = self.ts
+        if self.k_end < self.n_steps:
+            ts = {name: arr[:self.k_end] for name, arr in ts.items()}
+        metadata = _metadata(self.model, self.params, self.settings, self.scenario, self.q0)
         summary = build_summary(
-            scenario=scenario, params=params, timeseries=ts, pushes=pushes, fall=fall.outcome(),
-            wall_s=wall_s, dt_s=dt, onset_points=onset_point, com_height_m=params.com_height_m,
+            scenario=self.scenario, params=self.params, timeseries=ts, pushes=self.pushes,
+            fall=self.fall.outcome(), wall_s=wall_s, dt_s=self.dt, onset_points=self.onset_points,
+            com_height_m=self.params.com_height_m,
             controller_has_zmp_cmd=bool(np.any(np.isfinite(ts["zmp_cmd_m"][:, 0]))),
         )
         return RunResult(summary=summary, timeseries=ts, metadata=metadata, fell=bool(summary["fell"]))
-    finally:
-        backend.close()
 
+    def close(self) -> None:
+        self.backend.close()
 
-def _record(ts: dict, k: int, m: Any, targets: BodyTargets, padded: Any) -> None:
-    ts["time_s"][k] = m.time_s
-    ts["q_pin"][k] = m.q_pin
-    ts["com_meas_m"][k] = m.com_in_world_m
-    ts["com_vel_meas_mps"][k] = m.com_vel_in_world_mps
-    ts["com_ref_m"][k] = targets.com_ref_in_world_m[:2]
-    ts["com_cmd_m"][k] = targets.com_in_world_m
-    ts["zmp_ref_m"][k] = targets.zmp_ref_in_world_m
-    if targets.zmp_cmd_in_world_m is not None:
-        ts["zmp_cmd_m"][k] = targets.zmp_cmd_in_world_m
-    ts["zmp_contacts_m"][k] = m.zmp_contacts_in_world_m
-    ts["zmp_ft_m"][k] = m.zmp_ft_in_world_m
-    ts["force_left_n"][k] = m.force_in_world_n["left"]
-    ts["force_right_n"][k] = m.force_in_world_n["right"]
-    ts["cop_left_m"][k] = m.cop_in_world_m["left"]
-    ts["cop_right_m"][k] = m.cop_in_world_m["right"]
-    ts["contact_left"][k] = m.contact["left"]
-    ts["contact_right"][k] = m.contact["right"]
-    poly = m.support_polygon_m
-    if k == 0 or poly is not _record.last_polygon:  # type: ignore[attr-defined]
-        _record.last_padded = padded(poly)  # type: ignore[attr-defined]
-        _record.last_polygon = poly  # type: ignore[attr-defined]
-    ts["support_polygon_m"][k] = _record.last_padded  # type: ignore[attr-defined]
-    ts["support_margin_m"][k] = m.support_margin_m
-    ts["foot_tilt_left_rad"][k] = m.foot_tilt_rad["left"]
-    ts["foot_tilt_right_rad"][k] = m.foot_tilt_rad["right"]
-    ts["foot_lift_left_m"][k] = m.foot_lift_m["left"]
-    ts["foot_lift_right_m"][k] = m.foot_lift_m["right"]
-    ts["trunk_tilt_rad"][k] = m.trunk_tilt_rad
-
-
-_record.last_polygon = None  # type: ignore[attr-defined]
-_record.last_padded = None  # type: ignore[attr-defined]
+    def _record(self, k: int, m: Any, targets: BodyTargets) -> None:
+        ts = self.ts
+        ts["time_s"][k] = m.time_s
+        ts["q_pin"][k] = m.q_pin
+        ts["com_meas_m"][k] = m.com_in_world_m
+        ts["com_vel_meas_mps"][k] = m.com_vel_in_world_mps
+        ts["com_ref_m"][k] = targets.com_ref_in_world_m[:2]
+        ts["com_cmd_m"][k] = targets.com_in_world_m
+        ts["zmp_ref_m"][k] = targets.zmp_ref_in_world_m
+        if targets.zmp_cmd_in_world_m is not None:
+            ts["zmp_cmd_m"][k] = targets.zmp_cmd_in_world_m
+        ts["zmp_contacts_m"][k] = m.zmp_contacts_in_world_m
+        ts["zmp_ft_m"][k] = m.zmp_ft_in_world_m
+        ts["force_left_n"][k] = m.force_in_world_n["left"]
+        ts["force_right_n"][k] = m.force_in_world_n["right"]
+        ts["cop_left_m"][k] = m.cop_in_world_m["left"]
+        ts["cop_right_m"][k] = m.cop_in_world_m["right"]
+        ts["contact_left"][k] = m.contact["left"]
+        ts["contact_right"][k] = m.contact["right"]
+        poly = m.support_polygon_m
+        if poly is not self._last_polygon:
+            self._last_padded = padded(poly)
+            self._last_polygon = poly
+        ts["support_polygon_m"][k] = self._last_padded
+        ts["support_margin_m"][k] = m.support_margin_m
+        ts["foot_tilt_left_rad"][k] = m.foot_tilt_rad["left"]
+        ts["foot_tilt_right_rad"][k] = m.foot_tilt_rad["right"]
+        ts["foot_lift_left_m"][k] = m.foot_lift_m["left"]
+        ts["foot_lift_right_m"][k] = m.foot_lift_m["right"]
+        ts["trunk_tilt_rad"][k] = m.trunk_tilt_rad
 
 
 def _link_com_world(backend: Any, link: str) -> np.ndarray:

@@ -136,7 +136,11 @@ class PyBulletBackend:
         self.ankle_pb_index = {side: joint_index[f.ankle_joint] for side, f in model.feet.items()}
         for idx in self.ankle_pb_index.values():
             p.enableJointForceTorqueSensor(self.robot, idx, True, physicsClientId=cid)
-        self._ankle_order = [self.ankle_pb_index["left"], self.ankle_pb_index["right"]]
+        self._ankle_pos = [self.pb_joint_indices.index(self.ankle_pb_index[s]) for s in ("left", "right")]
+        self._joint_states: tuple = ()
+        qri = _matrix_to_quat(self.R_root_inertial)
+        self._conj_q_root_inertial = (-float(qri[0]), -float(qri[1]), -float(qri[2]), float(qri[3]))
+        self._c_in_root = tuple(float(c) for c in self.base_inertial_pos_in_root)
         self._velocity_gains = [s.velocity_gain] * len(names)
         self._position_gains = [s.position_gain] * len(names)
         self._forces = list(self.effort_limits_nm)
@@ -193,32 +197,46 @@ class PyBulletBackend:
 
     def read(self, q_out: np.ndarray, v_out: np.ndarray) -> None:
         """Write the pinocchio configuration and velocity (root frame, local velocities) of
-        the simulated robot into ``q_out`` (nq,) and ``v_out`` (nv,)."""
+        the simulated robot into ``q_out`` (nq,) and ``v_out`` (nv,); keep the raw joint
+        states (reaction wrenches for the ankle sensors) for :meth:`ankle_wrenches`."""
         p, cid, robot = self.p, self.client, self.robot
         pos, quat = p.getBasePositionAndOrientation(robot, physicsClientId=cid)
         lin, ang = p.getBaseVelocity(robot, physicsClientId=cid)
-        R_in = _quat_to_matrix(*quat)
-        R_root = R_in @ self.R_root_inertial.T
-        offset_world = R_root @ self.base_inertial_pos_in_root
-        q_out[:3] = np.asarray(pos) - offset_world
-        q_out[3:7] = _matrix_to_quat(R_root)
-        w = np.asarray(ang)
-        o = offset_world
-        v_root = np.array([lin[0] - (ang[1] * o[2] - ang[2] * o[1]),
-                           lin[1] - (ang[2] * o[0] - ang[0] * o[2]),
-                           lin[2] - (ang[0] * o[1] - ang[1] * o[0])])
-        v_out[:3] = R_root.T @ v_root
-        v_out[3:6] = R_root.T @ w
+        # root orientation q_root = q_inertial * conj(q_root_inertial)   (Hamilton, xyzw)
+        ax, ay, az, aw = quat
+        bx, by, bz, bw = self._conj_q_root_inertial
+        x = aw * bx + ax * bw + ay * bz - az * by
+        y = aw * by - ax * bz + ay * bw + az * bx
+        z = aw * bz + ax * by - ay * bx + az * bw
+        w = aw * bw - ax * bx - ay * by - az * bz
+        if w < 0.0:
+            x, y, z, w = -x, -y, -z, -w
+        r00 = 1 - 2 * (y * y + z * z); r01 = 2 * (x * y - z * w); r02 = 2 * (x * z + y * w)
+        r10 = 2 * (x * y + z * w); r11 = 1 - 2 * (x * x + z * z); r12 = 2 * (y * z - x * w)
+        r20 = 2 * (x * z - y * w); r21 = 2 * (y * z + x * w); r22 = 1 - 2 * (x * x + y * y)
+        cx, cy, cz = self._c_in_root
+        ox = r00 * cx + r01 * cy + r02 * cz
+        oy = r10 * cx + r11 * cy + r12 * cz
+        oz = r20 * cx + r21 * cy + r22 * cz
+        wx, wy, wz = ang
+        vx = lin[0] - (wy * oz - wz * oy)
+        vy = lin[1] - (wz * ox - wx * oz)
+        vz = lin[2] - (wx * oy - wy * ox)
+        q_out[:7] = (pos[0] - ox, pos[1] - oy, pos[2] - oz, x, y, z, w)
+        v_out[:6] = (r00 * vx + r10 * vy + r20 * vz, r01 * vx + r11 * vy + r21 * vz, r02 * vx + r12 * vy + r22 * vz,
+                     r00 * wx + r10 * wy + r20 * wz, r01 * wx + r11 * wy + r21 * wz, r02 * wx + r12 * wy + r22 * wz)
         states = p.getJointStates(robot, self.pb_joint_indices, physicsClientId=cid)
-        q_out[self.pin_q_indices] = [s[0] for s in states]
-        v_out[self.pin_v_indices] = [s[1] for s in states]
+        q_out[self.pin_q_indices] = [st[0] for st in states]
+        v_out[self.pin_v_indices] = [st[1] for st in states]
+        self._joint_states = states
 
-    def ankle_wrenches(self) -> tuple[np.ndarray, np.ndarray]:
-        """Raw ankle sensor readouts, rows (left, right): reaction wrench (6,) in world space
-        and applied motor torque (scalar) -> arrays (2, 6) and (2,)."""
-        states = self.p.getJointStates(self.robot, self._ankle_order, physicsClientId=self.client)
-        return (np.array([s[2] for s in states], dtype=float),
-                np.array([s[3] for s in states], dtype=float))
+    def ankle_wrenches(self) -> tuple[tuple, tuple]:
+        """Raw ankle sensor readouts of the last :meth:`read` (call it first), ordered (left,
+        right): reaction wrenches ``(Fx, Fy, Fz, Mx, My, Mz)`` in world space and applied
+        motor torques about the joint axis."""
+        states = self._joint_states
+        left, right = states[self._ankle_pos[0]], states[self._ankle_pos[1]]
+        return (left[2], right[2]), (left[3], right[3])
 
     def foot_contacts(self) -> dict[str, list[tuple[float, float, float, float, np.ndarray]]]:
         """Contact points between each foot and the floor: per side a list of

@@ -11,7 +11,7 @@ from typing import TYPE_CHECKING
 
 import numpy as np
 
-from .support import foot_tilt_rad, signed_margin, support_polygon
+from .support import signed_margin, support_polygon
 from .zmp import combine_cops, cop_from_contact_points, cop_from_wrench, floor_wrench_from_ankle_sensor
 
 if TYPE_CHECKING:
@@ -78,56 +78,57 @@ class Sensors:
         self._rest_height = {s: model.feet[s].sole_height_above_ground_m for s in SIDES}
         self._polygon = None
         self._polygon_key = None
-        self._polygon_corners: dict = {}
+        self._polygon_soles: dict = {}
+        self._lines: list = []
 
     def read(self) -> Measurement:
+        """Read all sensors after a physics step."""
         pin, model, data = self._pin, self.model.model, self.model.data
         b = self.backend
         q, v = self.q, self.v
         b.read(q, v)
         pin.forwardKinematics(model, data, q, v)
-        com = pin.centerOfMass(model, data, q, v, False)
-        com = np.array(com)
+        com = np.array(pin.centerOfMass(model, data, q, v, False))
         com_vel = np.array(data.vcom[0])
         contacts = b.foot_contacts()
         wrenches, motor = b.ankle_wrenches()
-        soles, forces, fzs, cops, cops_ft, contact, tilt, lift, corners = {}, {}, {}, {}, {}, {}, {}, {}, {}
+        g = self._g
+        soles, forces, fzs, cops, cops_ft, fzs_ft, contact, tilt, lift = {}, {}, {}, {}, {}, {}, {}, {}, {}
         for i, s in enumerate(SIDES):
             T = pin.updateFramePlacement(model, data, self._sole_fid[s])
-            R, t = T.rotation, T.translation
-            soles[s] = T.homogeneous
-            corners[s] = self._corners[s] @ R.T + t
+            H = T.homogeneous
+            soles[s] = H
             pts = contacts[s]
             fz, cx, cy = cop_from_contact_points(pts)
             fzs[s] = fz
             cops[s] = (cx, cy)
-            forces[s] = np.array([sum(pt[4][j] for pt in pts) for j in range(3)]) if pts else np.zeros(3)
-            contact[s] = fz > CONTACT_FORCE_THRESHOLD_N
-            tilt[s] = foot_tilt_rad(R)
-            lift[s] = float(t[2]) - self._rest_height[s]
-            oMi = data.oMi[self._ankle_jid[s]]
-            Ri, ti = oMi.rotation, oMi.translation
-            sensor_point = Ri @ self._sensor_in_link[s] + ti
-            foot_com = R @ self._com_in_sole[s] + t
-            Fg, Mg = floor_wrench_from_ankle_sensor(wrenches[i], float(motor[i]), Ri[:, 0],
-                                                    self._foot_mass[s], foot_com, sensor_point, self._g)
-            cops_ft[s] = cop_from_wrench(Fg, Mg, sensor_point) if contact[s] else (math.nan, math.nan)
-            fzs_ft = Fg[2]
-            cops_ft[s + "_fz"] = fzs_ft
-        zmp = combine_cops([fzs[s] for s in SIDES], [cops[s] for s in SIDES])
-        zmp_ft = combine_cops([cops_ft[s + "_fz"] if contact[s] else 0.0 for s in SIDES],
-                              [cops_ft[s] for s in SIDES])
-        cops_ft = {s: cops_ft[s] for s in SIDES}
-        key = (contact["left"], contact["right"])
-        if (self._polygon is not None and key == self._polygon_key
-                and all(np.abs(corners[s] - self._polygon_corners[s]).max() < POLYGON_REUSE_TOLERANCE_M for s in SIDES)):
-            polygon = self._polygon
-        else:
-            polygon = support_polygon(corners, contact)
-            self._polygon, self._polygon_key, self._polygon_corners = polygon, key, corners
-        margin = signed_margin(zmp, polygon)
-        T_trunk = pin.updateFramePlacement(model, data, self._trunk_fid)
-        trunk_tilt = foot_tilt_rad(T_trunk.rotation)
+            if pts:
+                forces[s] = np.array([sum(pt[4][0] for pt in pts), sum(pt[4][1] for pt in pts),
+                                      sum(pt[4][2] for pt in pts)])
+            else:
+                forces[s] = np.zeros(3)
+            in_contact = fz > CONTACT_FORCE_THRESHOLD_N
+            contact[s] = in_contact
+            r22 = H[2, 2]
+            tilt[s] = math.acos(r22 if r22 < 1.0 else 1.0)
+            lift[s] = H[2, 3] - self._rest_height[s]
+            if in_contact:
+                Hi = data.oMi[self._ankle_jid[s]].homogeneous
+                sensor_point = Hi[:3, :3] @ self._sensor_in_link[s] + Hi[:3, 3]
+                foot_com = H[:3, :3] @ self._com_in_sole[s] + H[:3, 3]
+                Fg, Mg = floor_wrench_from_ankle_sensor(wrenches[i], motor[i], Hi[:3, 0], self._foot_mass[s],
+                                                        foot_com, sensor_point, g)
+                cops_ft[s] = cop_from_wrench(Fg, Mg, sensor_point)
+                fzs_ft[s] = float(Fg[2])
+            else:
+                cops_ft[s] = (math.nan, math.nan)
+                fzs_ft[s] = 0.0
+        zmp = combine_cops((fzs["left"], fzs["right"]), (cops["left"], cops["right"]))
+        zmp_ft = combine_cops((fzs_ft["left"], fzs_ft["right"]), (cops_ft["left"], cops_ft["right"]))
+        polygon = self._support(soles, contact)
+        margin = self._margin(zmp, polygon)
+        r22 = pin.updateFramePlacement(model, data, self._trunk_fid).rotation[2, 2]
+        trunk_tilt = math.acos(r22 if r22 < 1.0 else 1.0)
         return Measurement(
             time_s=b.time_s, q_pin=q.copy(), v_pin=v.copy(), com_in_world_m=com, com_vel_in_world_mps=com_vel,
             sole_in_world=soles, force_in_world_n=forces, normal_force_n=fzs, cop_in_world_m=cops,
@@ -135,3 +136,35 @@ class Sensors:
             support_polygon_m=polygon, support_margin_m=margin, foot_tilt_rad=tilt, foot_lift_m=lift,
             trunk_tilt_rad=trunk_tilt, base_height_m=float(q[2]),
         )
+
+    def _support(self, soles: dict, contact: dict) -> np.ndarray:
+        """Support polygon, recomputed only when the contacts changed or a sole moved more
+        than :data:`POLYGON_REUSE_TOLERANCE_M` (position, or rotation entries)."""
+        key = (contact["left"], contact["right"])
+        if self._polygon is not None and key == self._polygon_key:
+            tol = POLYGON_REUSE_TOLERANCE_M
+            if all(np.abs(soles[s] - self._polygon_soles[s]).max() < tol for s in SIDES):
+                return self._polygon
+        corners = {s: self._corners[s] @ soles[s][:3, :3].T + soles[s][:3, 3] for s in SIDES}
+        polygon = support_polygon(corners, contact)
+        self._polygon, self._polygon_key, self._polygon_soles = polygon, key, soles
+        # edge lines (a, b, c) with a x + b y - c = signed distance (> 0 inside, ccw)
+        n = len(polygon)
+        lines = []
+        for i in range(n):
+            ax, ay = polygon[i]
+            bx, by = polygon[(i + 1) % n]
+            ex, ey = bx - ax, by - ay
+            length = math.hypot(ex, ey)
+            lines.append((-ey / length, ex / length, (-ey * ax + ex * ay) / length))
+        self._lines = lines
+        return polygon
+
+    def _margin(self, zmp: tuple, polygon: np.ndarray) -> float:
+        px, py = zmp
+        if len(polygon) < 3 or px != px or py != py:
+            return math.nan
+        d = min(a * px + b * py - c for a, b, c in self._lines)
+        if d >= 0.0:
+            return d
+        return signed_margin(zmp, polygon)  # outside: distance to the boundary
