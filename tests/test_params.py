@@ -27,10 +27,12 @@ def test_paper_table_one():
     ("dt_s", 0.5, "dt_s: sampling period 0.5 s is pathological for this LIPM: omega0*T = 1.88 > 1 "
                   "(need T <= 0.267 s)"),
     ("com_height_m", 2.0, "com_height_m: must be below the robot height height_m=1.35, got 2.0"),
+    ("sigma_x_m", 0.12, "sigma_x_m: must not exceed half the foot length (foot_length_m/2 = 0.115), got 0.12"),
+    ("sigma_y_m", 0.08, "sigma_y_m: must not exceed half the foot width (foot_width_m/2 = 0.07), got 0.08"),
 ])
 def test_bad_values_exact_message(field, value, message):
     kwargs = dict(name="paper", mass_kg=50.0, com_height_m=0.697, sigma_x_m=0.11, sigma_y_m=0.06,
-                  dt_s=0.001, height_m=1.35)
+                  dt_s=0.001, height_m=1.35, foot_length_m=0.23, foot_width_m=0.14)
     kwargs[field] = value
     with pytest.raises(ParameterError) as info:
         RobotParams(**kwargs)

@@ -65,6 +65,14 @@ class RobotParams:
                 "com_height_m",
                 f"must be below the robot height height_m={self.height_m}, got {self.com_height_m}",
             )
+        # Lemma 1: |mu - u| <= sigma must keep the ZMP on the foot when mu is at its centre.
+        for sig, size, label in (("sigma_x_m", "foot_length_m", "length"), ("sigma_y_m", "foot_width_m", "width")):
+            if getattr(self, size) is not None and getattr(self, sig) > getattr(self, size) / 2.0:
+                raise ParameterError(
+                    sig,
+                    f"must not exceed half the foot {label} ({size}/2 = {getattr(self, size) / 2.0:g}), "
+                    f"got {getattr(self, sig)}",
+                )
         # The LIPM A of (3) has real eigenvalues +-omega0, so no T is pathological in the
         # sense of Chen & Francis; what breaks in floating point is a T so large that
         # exp(omega0 T) dominates double precision (A_d, B_ud numerically uncontrollable)
