@@ -24,6 +24,7 @@ Every K is certified by :mod:`.certificate` (scipy Lyapunov solve, no cvxpy).
 from __future__ import annotations
 
 import math
+import threading
 import time
 
 import cvxpy as cp
@@ -98,6 +99,8 @@ class _Theorem1Problem:
 
 
 _CACHE: dict[str, _Theorem1Problem] = {}
+_LOCK = threading.Lock()
+"""Guards the cached problems (their Parameter values) when called from several threads."""
 
 
 def _problem(mode: str, fresh: bool = False) -> _Theorem1Problem:
@@ -148,11 +151,12 @@ def max_gamma(lipm: DiscreteLipm, sigma: float, axis: str = "", conditioning: bo
     t0 = time.perf_counter()
     if conditioning:
         sl = scale(lipm)
-        prob = _problem("min-s", fresh)
-        prob.set_model(sl)
-        _solve(prob.problem, "Theorem 1 max gamma")
-        K = prob.gain(sl)
-        sigma_gamma2 = float(prob.s.value) * sl.beta**2
+        with _LOCK:
+            prob = _problem("min-s", fresh)
+            prob.set_model(sl)
+            _solve(prob.problem, "Theorem 1 max gamma")
+            K = prob.gain(sl)
+            sigma_gamma2 = float(prob.s.value) * sl.beta**2
     else:
         P = cp.Variable((2, 2), symmetric=True)
         Q = cp.Variable((1, 2))
@@ -174,18 +178,19 @@ class _FeasibilityProblem:
 
     def __init__(self, lipm: DiscreteLipm) -> None:
         self.sl = scale(lipm)
-        self.prob = _problem("max-t")
+        with _LOCK:
+            self.prob = _problem("max-t")
 
     def solve(self, sigma: float, gamma: float) -> tuple[float, np.ndarray | None]:
         """(margin t*, K or None when t* <= FEASIBILITY_MARGIN)."""
         prob = self.prob
-        prob.set_model(self.sl)
-        prob.s.value = (sigma / gamma) ** 2 / self.sl.beta**2
-        _solve(prob.problem, "Theorem 1 feasibility")
-        t = float(prob.t.value)
-        if t <= FEASIBILITY_MARGIN:
-            return t, None
-        return t, prob.gain(self.sl)
+        with _LOCK:
+            prob.set_model(self.sl)
+            prob.s.value = (sigma / gamma) ** 2 / self.sl.beta**2
+            _solve(prob.problem, "Theorem 1 feasibility")
+            t = float(prob.t.value)
+            K = prob.gain(self.sl) if t > FEASIBILITY_MARGIN else None
+        return t, K
 
 
 def feasible_gain(lipm: DiscreteLipm, sigma: float, gamma: float, axis: str = "") -> FeasibilityResult:
