@@ -66,7 +66,7 @@ class TrackingController:
         self._inner = ZmpInnerLoop(self._gains, params.mass_kg, params.omega0, self.dt_s)
         self._inner.reset(state.com_in_world_m, state.com_vel_in_world_mps)
         self._inner.reference_com_m = self._reference.com_m[0].copy()
-        return self._targets(0, self._reference.com_m[0], None)
+        return self._targets(0, np.asarray(state.com_in_world_m, dtype=float)[:2], None)
 
     def step(self, state: MeasuredState) -> BodyTargets:
         inner = self._inner

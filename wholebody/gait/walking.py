@@ -6,7 +6,8 @@ and trunk at their initial poses.
 For ``walk``: the footstep plan of :func:`wholebody.gait.footsteps.plan_footsteps` (the feet at
 the robot's initial sole positions, foot rectangle from the model) gives the reference ZMP mu
 (:func:`wholebody.gait.zmp_reference.zmp_reference`): at the stance-foot centre in single
-support, linear between the foot centres in double support. Its margin to the edge of the
+support, linear between the foot centres in double support (during the initial stand it is
+shifted by a constant of a few millimetres so that phi starts at the measured rest state). Its margin to the edge of the
 support region is therefore at least half the foot width (0.065 m on Talos) in single support,
 and never below that in double support either (the segment between the two foot centres lies
 inside the hull of the two feet); :attr:`WalkingReference.zmp_margin_m` reports the measured
@@ -146,7 +147,21 @@ def walking_reference(context: Any, lipm: DiscreteLipm, *, n_steps: int, step_le
     if zr.zmp_m.shape[0] < n:
         raise ParameterError("gait", "internal: plan shorter than the scenario")  # pragma: no cover
     mu = zr.zmp_m[:n] + origin
-    phi = np.stack([com_reference(mu[:, i], lipm) for i in range(2)], axis=1)  # (n+1, axis, 2)
+    # phi[0] must be the measured rest state [c0, 0]: the bounded solution of (5) anticipates the
+    # first step (the DCM moves ~1/omega0 ahead of mu), so with a short initial stand phi[0] would
+    # differ from the standing CoM by millimetres. mu is shifted by a constant delta during the
+    # initial stand, delta solved exactly (phi[0] is linear in mu) so that phi[0] = [c0, 0].
+    k_start = max(1, min(n, int(round(start_s / dt))))
+    window = np.zeros(n)
+    window[:k_start] = 1.0
+    phi_cols = []
+    for i in range(2):
+        base = com_reference(mu[:, i], lipm)
+        sens = com_reference(window, lipm)[0, 0] - com_reference(np.zeros(n), lipm)[0, 0]
+        delta = (com0[i] - base[0, 0]) / sens
+        mu[:k_start, i] += delta
+        phi_cols.append(com_reference(mu[:, i], lipm))
+    phi = np.stack(phi_cols, axis=1)  # (n+1, axis, [position, velocity])
     ground_z = {s: float(soles[s][2, 3]) for s in soles}
     pos = {s: np.empty((n, 3)) for s in soles}
     contact = {s: np.ones(n, dtype=bool) for s in soles}
