@@ -47,6 +47,7 @@ class CaseOutcome:
     summary: dict[str, Any] | None
     wall_time_s: float
     worker: str
+    cpu_time_s: float | None = None
 
 
 @dataclass(frozen=True)
@@ -105,7 +106,8 @@ def warm_up(robots: Iterable[str] = (), controllers: Iterable[str] = ()) -> dict
         else:
             from ..body import load_robot_model
 
-            load_robot_model(robot)
+            model = load_robot_model(robot)
+            getattr(model, "half_sitting", None)  # cached: the PlaCo IK solve of the initial posture
         timings[key] = _WARM[key] = time.perf_counter() - t0
     return timings
 
@@ -129,20 +131,23 @@ def run_case(case_id: str, scenario: dict[str, Any],
     """Run one case in the current process; never raises (errors become an error outcome)."""
     worker = f"{socket.gethostname()}:{os.getpid()}"
     t0 = time.perf_counter()
+    c0 = time.process_time()
     try:
         model = validate_scenario(scenario)
         result = (runner or default_runner)(model)
         summary = _jsonable(getattr(result, "summary", result))
         if not isinstance(summary, dict):
             raise TypeError(f"runner returned {type(result).__name__}, expected a RunResult with a summary dict")
-        return CaseOutcome(case_id, "ok", None, summary, time.perf_counter() - t0, worker)
+        return CaseOutcome(case_id, "ok", None, summary, time.perf_counter() - t0, worker,
+                           time.process_time() - c0)
     except Exception as exc:  # noqa: BLE001 - a failing case is a result row, not a crash
         message = f"{type(exc).__name__}: {exc}"
         tb = traceback.extract_tb(exc.__traceback__)
         if tb:
             last = tb[-1]
             message += f" [{Path(last.filename).name}:{last.lineno}]"
-        return CaseOutcome(case_id, "error", message, None, time.perf_counter() - t0, worker)
+        return CaseOutcome(case_id, "error", message, None, time.perf_counter() - t0, worker,
+                           time.process_time() - c0)
 
 
 def _jsonable(value: Any) -> Any:
@@ -206,7 +211,7 @@ def run_cases(
             rows.append(store.make_row(
                 case_id=case.case_id, case_index=case.index, grid_values=case.grid_values,
                 status=out.status, error=out.error, wall_time_s=out.wall_time_s, worker=out.worker,
-                scenario=case.scenario, summary=out.summary))
+                scenario=case.scenario, summary=out.summary, cpu_time_s=out.cpu_time_s))
             counts[out.status] += 1
         store.append(rows)
         if progress is not None:

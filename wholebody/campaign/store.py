@@ -23,6 +23,8 @@ grid.<path>         per entry  the case's value of each grid entry (``grid.contr
 status              string     ``ok`` or ``error``
 error               string     the exception type and message (null when ok)
 wall_time_s         float64    wall time of the case in its worker [s]
+cpu_time_s          float64    CPU time of the worker process during the case [s] (wall >> cpu:
+                               the worker was waiting for a core)
 worker              string     ``<host>:<pid>`` of the process that ran it
 finished_at_utc     timestamp  when the driver received the result (UTC, microseconds)
 scenario_json       string     the canonical scenario (JSON) -- rerun it with ``wholebody run``
@@ -46,7 +48,7 @@ from ..exceptions import DependencyError, ScenarioError
 
 RESULTS_NAME = "results.parquet"
 PART_GLOB = "part-*.parquet"
-RESERVED_COLUMNS = ("case_id", "case_index", "status", "error", "wall_time_s", "worker",
+RESERVED_COLUMNS = ("case_id", "case_index", "status", "error", "wall_time_s", "cpu_time_s", "worker",
                     "finished_at_utc", "scenario_json")
 GRID_PREFIX = "grid."
 
@@ -118,7 +120,8 @@ class ResultStore:
     # -- writing ---------------------------------------------------------------------------
     def make_row(self, *, case_id: str, case_index: int, grid_values: Iterable[tuple[str, Any]],
                  status: str, error: str | None, wall_time_s: float, worker: str,
-                 scenario: dict[str, Any], summary: dict[str, Any] | None) -> dict[str, Any]:
+                 scenario: dict[str, Any], summary: dict[str, Any] | None,
+                 cpu_time_s: float | None = None) -> dict[str, Any]:
         """One result row (see the module docstring for the columns)."""
         if status not in ("ok", "error"):
             raise ValueError(f"status must be ok or error, got {status!r}")
@@ -128,6 +131,7 @@ class ResultStore:
             "status": status,
             "error": error,
             "wall_time_s": float(wall_time_s),
+            "cpu_time_s": None if cpu_time_s is None else float(cpu_time_s),
             "worker": worker,
             "finished_at_utc": _dt.datetime.now(_dt.timezone.utc),
             "scenario_json": json.dumps(scenario, sort_keys=True, separators=(",", ":")),
@@ -160,7 +164,7 @@ class ResultStore:
         pa, _ = _pa()
         fixed = {
             "case_id": pa.string(), "case_index": pa.int64(), "status": pa.string(),
-            "error": pa.string(), "wall_time_s": pa.float64(), "worker": pa.string(),
+            "error": pa.string(), "wall_time_s": pa.float64(), "cpu_time_s": pa.float64(), "worker": pa.string(),
             "finished_at_utc": pa.timestamp("us", tz="UTC"), "scenario_json": pa.string(),
         }
         arrow_of = {"int64": pa.int64(), "float64": pa.float64(), "bool": pa.bool_(),

@@ -10,7 +10,10 @@ Definitions (per controller and push direction, over the ``ok`` rows of the stor
 * *ZMP inside*: ``zmp_left_support`` is false (the measured ZMP stayed strictly inside the support
   polygon); *survived*: ``fell`` is false.
 * admissible energy (inside / survived): the largest tested energy such that every tested
-  energy up to it passed -- i.e. the largest pass below the first failure. If nothing failed it
+  energy up to it passed -- i.e. the largest pass below the first failure -- over every case of
+  that controller and direction (other grid entries such as push timing are pooled, so it is
+  the worst case over them). When the campaign mixes push shapes, each shape is its own curve
+  (``robust (worst_case)``). If nothing failed it
   is a lower bound (marked ``>=`` in the table, hollow markers in the plots); if the smallest
   tested energy already failed it is 0 (marked ``<``).
 
@@ -23,7 +26,7 @@ from __future__ import annotations
 
 import json
 import math
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from pathlib import Path
 from typing import Any, Iterable
 
@@ -79,6 +82,7 @@ class CaseView:
     energy_gamma: float | None
     inside: bool
     survived: bool
+    profile: str | None = None
 
 
 def case_views(rows: list[dict[str, Any]]) -> list[CaseView]:
@@ -103,7 +107,10 @@ def case_views(rows: list[dict[str, Any]]) -> list[CaseView]:
             controller=str(controller), direction_deg=direction, axis=_axis_of(push, direction),
             energy_l2=energy, energy_gamma=energy_gamma,
             inside=not bool(row.get("zmp_left_support")), survived=not bool(row.get("fell")),
+            profile=push.get("profile"),
         ))
+    if len({v.profile for v in views}) > 1:  # one curve per controller and push shape
+        views = [replace(v, controller=f"{v.controller} ({v.profile})") for v in views]
     return views
 
 
@@ -273,7 +280,7 @@ def _plot_survival(plt, ctrl: str, by_dir: dict[float, dict[str, Admissible]], p
 
 def _plot_axis(plt, per_axis: dict[str, dict[str, dict[str, Admissible]]], path: Path) -> None:
     ctrls = sorted(per_axis)
-    fig, axes = plt.subplots(1, 2, figsize=(9, 4), sharey=True)
+    fig, axes = plt.subplots(2, 1, figsize=(max(7.0, 0.5 * len(ctrls) + 2.0), 8), sharey=True)
     width = 0.38
     for ax, axis in zip(axes, ("x", "y")):
         xs = range(len(ctrls))
@@ -287,7 +294,7 @@ def _plot_axis(plt, per_axis: dict[str, dict[str, dict[str, Admissible]]], path:
                     bar.set_hatch("//")
         ax.axhline(1.0, color="k", lw=1, ls="--", label="gamma_certified")
         ax.set_xticks(list(xs))
-        ax.set_xticklabels(ctrls, rotation=30)
+        ax.set_xticklabels(ctrls, rotation=35, ha="right", fontsize=8)
         ax.set_title(f"axis {axis}")
         ax.set_ylabel("admissible energy / gamma_certified")
     axes[0].legend(fontsize=8)
