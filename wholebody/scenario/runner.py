@@ -326,6 +326,7 @@ class TalosRun:
             com_height_m=self.params.com_height_m,
             controller_has_zmp_cmd=bool(np.any(np.isfinite(ts["zmp_cmd_m"][:, 0]))),
         )
+        _closed_loop_fields(summary, ts, self)
         return RunResult(summary=summary, timeseries=ts, metadata=metadata, fell=bool(summary["fell"]))
 
     def close(self) -> None:
@@ -361,6 +362,34 @@ class TalosRun:
         ts["foot_lift_left_m"][k] = m.foot_lift_m["left"]
         ts["foot_lift_right_m"][k] = m.foot_lift_m["right"]
         ts["trunk_tilt_rad"][k] = m.trunk_tilt_rad
+
+
+def _closed_loop_fields(summary: dict, ts: dict, run: "TalosRun") -> None:
+    """Issue-4 summary fields (closed-loop stage), per axis in ``zmp``:
+    ``lipm_peak_error_m``: peak |z| of the same controller on the LIPM (7) under the same push
+    (LIPM-equivalent force: physical force x z_point / z_CoM at onset), None without a gain K;
+    ``commanded_vs_measured_rms_pushes_m``: RMS of measured minus commanded ZMP while a push
+    acts (None without pushes or without a ZMP command)."""
+    from ..control.lipm_prediction import lipm_peak_errors
+    from ..lipm import discretize
+
+    law = getattr(run.controller, "law", None)
+    n = len(ts["time_s"])
+    lipm_force = np.zeros((n, 3))
+    for rp in run.pushes:
+        point = run.onset_points.get(rp.index)
+        scale = 1.0 if point is None else float(point[2] / run.params.com_height_m)
+        if rp.push.link is None:
+            scale = 1.0
+        lipm_force += rp.samples_n[:n] * scale
+    peaks = lipm_peak_errors(law, discretize(run.params), lipm_force) if law is not None else None
+    pushing = np.any(ts["push_force_n"] != 0.0, axis=1)
+    for i, axis in enumerate(("x", "y")):
+        entry = summary["zmp"][axis]
+        entry["lipm_peak_error_m"] = None if peaks is None else float(peaks[axis])
+        d = ts["zmp_contacts_m"][pushing, i] - ts["zmp_cmd_m"][pushing, i]
+        d = d[np.isfinite(d)]
+        entry["commanded_vs_measured_rms_pushes_m"] = float(np.sqrt(np.mean(d * d))) if d.size else None
 
 
 def _link_com_world(backend: Any, link: str) -> np.ndarray:
