@@ -183,3 +183,25 @@ pushes:
     # the run stops 0.5 s after the fall; the series are truncated there
     assert s["simulated_s"] == pytest.approx(s["fall_time_s"] + 0.5, abs=1.5e-3)
     assert len(r.timeseries["time_s"]) == round(s["simulated_s"] * 1000)
+
+
+def test_energy_push_at_the_torso_has_the_requested_lipm_equivalent_energy():
+    """energy_gamma pushes: l2 energy E x gamma_certified (robust K of this robot, Theorem 1) of the
+    LIPM-equivalent force; at the torso the physical force is smaller by z_torso / z_CoM."""
+    from wholebody.synthesis import synthesize_robust
+
+    r = run_scenario(_scenario("""
+robot: talos
+controller: rigid
+duration_s: 0.6
+pushes:
+  - {start_s: 0.2, axis: y, energy_gamma: 0.5, profile: rectangle, duration_s: 0.1, link: torso_2_link}
+"""))
+    push = r.summary["pushes"][0]
+    gamma = synthesize_robust(load_robot_model("talos").robot_params(), "y").gamma_certified
+    assert push["gamma_certified"] == pytest.approx(gamma, rel=1e-12)
+    assert push["lipm_equivalent_energy_l2"] == pytest.approx(0.5 * gamma, rel=1e-3)
+    assert 1.3 < push["lipm_equivalent_scale"] < 1.55
+    assert push["energy_l2"] == pytest.approx(0.5 * gamma / push["lipm_equivalent_scale"], rel=1e-3)
+    f = r.timeseries["push_force_n"]
+    assert np.count_nonzero(f[:, 1]) == 100 and not f[:, 0].any()

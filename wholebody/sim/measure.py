@@ -68,9 +68,20 @@ class Sensors:
         self._ankle_jid = {s: model.model.getJointId(model.feet[s].ankle_joint) for s in SIDES}
         p = backend.p
         self._sensor_in_link = {}
+        # constant per foot, in the SOLE frame: [sensor point (PyBullet link inertial origin),
+        # foot CoM, joint axis (3rd column: a direction, no translation)]
+        self._foot_points_in_sole = {}
+        pin.forwardKinematics(model.model, model.data, model.q_reference)
         for s in SIDES:
             dyn = p.getDynamicsInfo(backend.robot, backend.foot_link_index[s], physicsClientId=backend.client)
             self._sensor_in_link[s] = np.array(dyn[3], dtype=float)
+            sole = model.model.frames[self._sole_fid[s]].placement       # sole in the ankle joint frame
+            if model.model.frames[self._sole_fid[s]].parentJoint != self._ankle_jid[s]:
+                raise RuntimeError("sole frame must hang from the ankle joint")
+            axis_in_joint = np.array(model.data.joints[self._ankle_jid[s]].S).reshape(6, -1)[3:, 0]
+            sensor_in_sole = sole.inverse().act(self._sensor_in_link[s])
+            axis_in_sole = sole.rotation.T @ axis_in_joint
+            self._foot_points_in_sole[s] = (sensor_in_sole, model.feet[s].com_in_sole_m, axis_in_sole)
         self._corners = {s: model.feet[s].corners_in_sole_m for s in SIDES}
         self._com_in_sole = {s: model.feet[s].com_in_sole_m for s in SIDES}
         self._foot_mass = {s: model.feet[s].mass_kg for s in SIDES}
@@ -113,10 +124,11 @@ class Sensors:
             tilt[s] = math.acos(r22 if r22 < 1.0 else 1.0)
             lift[s] = H[2, 3] - self._rest_height[s]
             if in_contact:
-                Hi = data.oMi[self._ankle_jid[s]].homogeneous
-                sensor_point = Hi[:3, :3] @ self._sensor_in_link[s] + Hi[:3, 3]
-                foot_com = H[:3, :3] @ self._com_in_sole[s] + H[:3, 3]
-                Fg, Mg = floor_wrench_from_ankle_sensor(wrenches[i], motor[i], Hi[:3, 0], self._foot_mass[s],
+                R = H[:3, :3]
+                sensor_in_sole, com_in_sole, axis_in_sole = self._foot_points_in_sole[s]
+                sensor_point = R @ sensor_in_sole + H[:3, 3]
+                foot_com = R @ com_in_sole + H[:3, 3]
+                Fg, Mg = floor_wrench_from_ankle_sensor(wrenches[i], motor[i], R @ axis_in_sole, self._foot_mass[s],
                                                         foot_com, sensor_point, g)
                 cops_ft[s] = cop_from_wrench(Fg, Mg, sensor_point)
                 fzs_ft[s] = float(Fg[2])
@@ -143,11 +155,13 @@ class Sensors:
         key = (contact["left"], contact["right"])
         if self._polygon is not None and key == self._polygon_key:
             tol = POLYGON_REUSE_TOLERANCE_M
-            if all(np.abs(soles[s] - self._polygon_soles[s]).max() < tol for s in SIDES):
+            if all(abs(a - b) < tol for s in SIDES
+                   for a, b in zip(soles[s][:3].ravel().tolist(), self._polygon_soles[s])):
                 return self._polygon
         corners = {s: self._corners[s] @ soles[s][:3, :3].T + soles[s][:3, 3] for s in SIDES}
         polygon = support_polygon(corners, contact)
-        self._polygon, self._polygon_key, self._polygon_soles = polygon, key, soles
+        self._polygon, self._polygon_key = polygon, key
+        self._polygon_soles = {s: soles[s][:3].ravel().tolist() for s in SIDES}
         # edge lines (a, b, c) with a x + b y - c = signed distance (> 0 inside, ccw)
         n = len(polygon)
         lines = []
