@@ -53,7 +53,6 @@ function wbReport() {
     out.keyframes = acts.map(function (a) { return a.getClip().tracks.map(function (t) { return t.times.length; }); });
     out.duration = viewer.animator.duration;
     var meshes = 0; viewer.scene.traverse(function (o) { if (o.isMesh) meshes++; }); out.meshes = meshes;
-    viewer.animator.pause();
     out.states = WB_TIMES.map(wbState);
     if (WB_SCREENSHOT_T !== null) { viewer.animator.seek(WB_SCREENSHOT_T); }
   } catch (e) { out.error = String(e) + ' ' + e.stack; }
@@ -61,7 +60,11 @@ function wbReport() {
   pre.style.display = 'none'; pre.textContent = JSON.stringify(out);
   document.body.appendChild(pre);
 }
-window.addEventListener('load', function () { setTimeout(wbReport, 2000); });
+function wbWait() {  // the scene commands are async fetches; set_animation comes last
+  if (viewer.animator.actions.length > 0) { viewer.animator.pause(); setTimeout(wbReport, 200); }
+  else { setTimeout(wbWait, 50); }
+}
+window.addEventListener('load', wbWait);
 </script>
 """
 
@@ -75,7 +78,7 @@ def _chromium() -> str:
 
 def _run_chromium(args: list[str], profile: Path) -> str:
     cmd = [_chromium(), *FLAGS, f"--user-data-dir={profile}", *args]
-    proc = subprocess.run(cmd, capture_output=True, text=True, timeout=120)
+    proc = subprocess.run(cmd, capture_output=True, text=True, timeout=240)
     return proc.stdout
 
 
@@ -113,7 +116,7 @@ def test_scene_loads_with_expected_frames_in_chromium(replay):
     t_push = float(np.round(t[push_on[len(push_on) // 2]] * FPS) / FPS)  # a frame time inside the push
     times = [0.0, 1.0, t_push]
     hooked = _hooked(tmp / "replay.html", times, screenshot_t=t_push)
-    dom = _run_chromium(["--virtual-time-budget=8000", "--dump-dom", hooked.as_uri()], tmp / "profile1")
+    dom = _run_chromium(["--virtual-time-budget=5000", "--dump-dom", hooked.as_uri()], tmp / "profile1")
     match = re.search(r'<pre id="wb-result"[^>]*>(.*?)</pre>', dom, re.S)
     assert match, f"hook did not report; DOM head: {dom[:300]!r}"
     out = json.loads(match.group(1).replace("&quot;", '"').replace("&amp;", "&"))
@@ -141,7 +144,7 @@ def test_scene_loads_with_expected_frames_in_chromium(replay):
     ARTIFACTS.mkdir(exist_ok=True)
     shot = ARTIFACTS / "replay_browser.png"
     shot.unlink(missing_ok=True)
-    _run_chromium(["--virtual-time-budget=8000", "--window-size=1000,800", f"--screenshot={shot}",
+    _run_chromium(["--virtual-time-budget=5000", "--window-size=800,600", f"--screenshot={shot}",
                    hooked.as_uri()], tmp / "profile2")
     assert shot.is_file() and shot.stat().st_size > 10_000
 

@@ -62,6 +62,44 @@ def shortened(scenario, duration_s: float = 1.0):
         if "duration_s" in push:
             push["duration_s"] = min(push["duration_s"], 0.1)
     if data.get("gait", {}).get("type") == "walk":
-        data["gait"].update(n_steps=1, step_duration_s=0.6, double_support_s=0.1, start_s=0.1)
-        data["duration_s"] = max(duration_s, 1.0)
+        data["gait"].update(n_steps=1, start_s=0.1)
+        step = data["gait"].get("step_duration_s", 0.8)
+        data["duration_s"] = 0.1 + 2 * step
     return validate_scenario(data)
+
+
+RUNNABLE = [p for p in LIBRARY] + [DEFAULT]
+
+
+@pytest.mark.physics
+@pytest.mark.parametrize("path", RUNNABLE, ids=lambda p: p.stem)
+def test_every_library_file_runs(path):
+    """Talos files cut to 1 s (a walk to one step); paper-robot files run as written."""
+    import numpy as np
+
+    from wholebody.record.log import validate_timeseries
+    from wholebody.scenario.runner import run_scenario
+
+    scenario = load_scenario(path)
+    if scenario.robot == "talos":
+        scenario = shortened(scenario)
+    result = run_scenario(scenario)
+    s, ts = result.summary, validate_timeseries(result.timeseries)  # every contract channel, right shapes
+    dt = result.metadata.get("dt_s", 0.001)
+    assert len(ts["time_s"]) == int(round(scenario.duration_s / dt))
+    assert s["robot"] == scenario.robot and s["controller"] == scenario.controller
+    assert len(s["pushes"]) == len(scenario.pushes)
+    assert isinstance(s["fell"], bool) and s["fell"] == result.fell
+    for axis in "xy":
+        assert s["zmp"][axis]["sigma_m"] > 0 and np.isfinite(s["zmp"][axis]["peak_error_m"])
+    assert np.isfinite(ts["com_meas_m"]).all()
+    if not result.fell:  # a measured ZMP wherever a foot touches the ground
+        touching = ts["contact_left"] | ts["contact_right"]
+        assert touching.mean() > 0.95 and np.isfinite(ts["zmp_contacts_m"][touching]).all()
+    if scenario.robot == "paper":
+        # the LIPM is linear: the worst case (16) at E gamma peaks at exactly E sigma on each axis
+        energy = {p.axis: p.energy_gamma for p in scenario.pushes}
+        for axis, e in energy.items():
+            ratio = s["zmp"][axis]["peak_error_m"] / s["zmp"][axis]["sigma_m"]
+            assert ratio == pytest.approx(e, rel=1e-6)
+        assert s["zmp_left_support"] == (max(energy.values()) > 1.0)

@@ -37,7 +37,7 @@ ARROW_M_PER_N = 0.004
 MIN_FORCE_SHOWN_N = 1e-6
 N_POLYGON_EDGES = 8
 ROBOT_NODE = "robot"
-CAMERA_POSITION_IN_WORLD_M = (2.6, 2.2, 1.5)
+CAMERA_POSITION_IN_WORLD_M = (2.0, -2.0, 1.2)
 LOOP_FOREVER = float("inf")
 
 
@@ -220,7 +220,7 @@ def build_scene(vis: Any, timeseries: dict[str, np.ndarray], metadata: dict[str,
             clip.set_property(k, "visible", "boolean", shown)
     animated.append("push_arrow")
 
-    # camera: front-left, above the feet (three.js camera frame is y-up: [x, z, -y])
+    # camera: front-right (pushes toward +y show their tail), above the feet (three.js camera frame is y-up: [x, z, -y])
     x, y, z = CAMERA_POSITION_IN_WORLD_M
     vis["/Cameras/default/rotated/<object>"].set_property("position", [x, z, -y])
     t = np.asarray(ts["time_s"], dtype=float)

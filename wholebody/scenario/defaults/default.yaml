@@ -1,6 +1,6 @@
-# The main job (`wholebody run` with no argument): Talos standing, rigid posture (robust once registered), a lateral worst-case push at 0.9 gamma_y.
+# The main job (`wholebody run` with no argument): Talos standing, robust controller, a lateral worst-case push at 0.9 gamma_y.
 robot: talos
-controller: rigid
+controller: robust
 duration_s: 4.0
 gait: {type: stand}
 pushes:

@@ -1,0 +1,92 @@
+"""`wholebody report`: a small report (paper LIPM scenario + a short Talos push, a two-controller
+comparison) is written, its synthesis numbers match an independent impulse-response computation,
+its comparison rows match the runs' own summaries, and every embedded image exists."""
+
+from __future__ import annotations
+
+import re
+
+import numpy as np
+import pytest
+
+from wholebody.report import PAPER_K, ReportOptions, com_tracking_errors, write_report
+
+
+@pytest.fixture(scope="module")
+def report(tmp_path_factory):
+    out = tmp_path_factory.mktemp("report")
+    options = ReportOptions(scenarios=("paper_lipm_reproduction", "stand_push_y_rectangle"),
+                            controllers=("rigid", "robust"), max_duration_s=0.5, n_seeds=5,
+                            all_plots_for=("stand_push_y_rectangle",))
+    path = write_report(out, options)
+    return path, path.read_text()
+
+
+def _impulse_gamma(K, sigma: float) -> float:
+    """sigma / ||z||_l2->linf from the impulse response of (7): sqrt(sum (K A2^k B_wd)^2)."""
+    from wholebody.lipm import discretize
+    from wholebody.params import load_robot_params
+
+    lipm = discretize(load_robot_params("paper"))
+    K = np.asarray(K, dtype=float).reshape(1, 2)
+    A2 = lipm.A_d + lipm.B_ud @ K
+    x, total = lipm.B_wd.copy(), 0.0
+    for _ in range(40000):
+        total += float((K @ x)[0, 0]) ** 2
+        x = A2 @ x
+    return sigma / np.sqrt(total)
+
+
+def test_synthesis_rows_match_an_independent_computation(report):
+    _, text = report
+    for axis, sigma in (("x", 0.11), ("y", 0.06)):
+        row = next(line for line in text.splitlines() if line.startswith(f"| paper (Table I) | {axis} |"))
+        cells = [c.strip() for c in row.strip("|").split("|")]
+        assert float(cells[5]) == pytest.approx(_impulse_gamma(PAPER_K[axis], sigma), abs=0.06)
+        K_opt = [float(v) for v in cells[6].strip("[]").split(",")]
+        assert float(cells[8]) == pytest.approx(_impulse_gamma(K_opt, sigma), rel=2e-4)  # K printed to 4 digits
+        assert float(cells[8]) > float(cells[4])  # the certified optimum beats the paper's printed gamma
+
+
+def test_sections_and_images(report):
+    path, text = report
+    for heading in ("## 1. Synthesis", "## 2. LIPM reproduction", "## 3. Full-body scenarios",
+                    "## 4. Theory-to-full-body ratios", "## 5. Controller comparison", "## 6. Plots"):
+        assert heading in text
+    images = re.findall(r"!\[[^\]]*\]\(([^)]+)\)", text)
+    assert len(images) >= 5 + 1 + 5  # LIPM figures, paper run, five plots of the Talos run
+    for rel in images:
+        assert (path.parent / rel).is_file(), rel
+    # the paper robot at exactly 1.0 gamma worst case: peak = sigma on both axes (the bound is tight)
+    row = next(line for line in text.splitlines() if line.startswith("| paper_lipm_reproduction | paper |"))
+    cells = [c.strip() for c in row.strip("|").split("|")]
+    assert cells[6] == "1.000" and cells[7] == "1.000"
+
+
+def test_comparison_rows_match_the_runs(report):
+    from wholebody.report import shorten
+    from wholebody.scenario.loader import load_scenario
+    from wholebody.scenario.runner import run_scenario
+    from wholebody.report import LIBRARY_DIR
+
+    _, text = report
+    base = shorten(load_scenario(LIBRARY_DIR / "compare_controllers.yaml"), 0.5)
+    result = run_scenario(base.model_copy(update={"controller": "rigid"}))
+    row = next(line for line in text.splitlines() if line.startswith("| rigid |"))
+    cells = [c.strip() for c in row.strip("|").split("|")]
+    s = result.summary
+    assert float(cells[1]) == pytest.approx(s["zmp"]["x"]["peak_error_m"] / s["zmp"]["x"]["sigma_m"], abs=6e-4)
+    assert float(cells[2]) == pytest.approx(s["zmp"]["y"]["peak_error_m"] / s["zmp"]["y"]["sigma_m"], abs=6e-4)
+    cx = com_tracking_errors(result.timeseries, 0)
+    e = result.timeseries["com_meas_m"][:, 0] - result.timeseries["com_ref_m"][:, 0]
+    assert cx[0] == pytest.approx(np.nanmax(np.abs(e))) and cx[1] == pytest.approx(np.sqrt(np.nansum(e ** 2)))
+    assert float(cells[4]) == pytest.approx(cx[0], abs=6e-5)
+
+
+def test_report_cli_rejects_bad_options(tmp_path, capsys):
+    from wholebody.cli import main
+
+    assert main(["report", "--out", str(tmp_path), "--seeds", "0"]) == 2
+    assert capsys.readouterr().err.strip() == "error: seeds: must be an integer >= 1, got 0"
+    assert main(["report", "--out", str(tmp_path), "--scenarios", "nope"]) == 2
+    assert "error: scenarios: no library scenario 'nope'" in capsys.readouterr().err
