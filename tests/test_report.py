@@ -9,7 +9,7 @@ import re
 import numpy as np
 import pytest
 
-from wholebody.report import PAPER_K, ReportOptions, com_tracking_errors, write_report
+from wholebody.report import PAPER_K, ReportOptions, write_report
 
 
 @pytest.fixture(scope="module")
@@ -64,23 +64,23 @@ def test_sections_and_images(report):
 
 
 def test_comparison_rows_match_the_runs(report):
-    from wholebody.report import shorten
+    from wholebody.report import LIBRARY_DIR, shorten
     from wholebody.scenario.loader import load_scenario
     from wholebody.scenario.runner import run_scenario
-    from wholebody.report import LIBRARY_DIR
 
     _, text = report
     base = shorten(load_scenario(LIBRARY_DIR / "compare_controllers.yaml"), 0.5)
     result = run_scenario(base.model_copy(update={"controller": "rigid"}))
     row = next(line for line in text.splitlines() if line.startswith("| rigid |"))
     cells = [c.strip() for c in row.strip("|").split("|")]
-    s = result.summary
-    assert float(cells[1]) == pytest.approx(s["zmp"]["x"]["peak_error_m"] / s["zmp"]["x"]["sigma_m"], abs=6e-4)
-    assert float(cells[2]) == pytest.approx(s["zmp"]["y"]["peak_error_m"] / s["zmp"]["y"]["sigma_m"], abs=6e-4)
-    cx = com_tracking_errors(result.timeseries, 0)
-    e = result.timeseries["com_meas_m"][:, 0] - result.timeseries["com_ref_m"][:, 0]
-    assert cx[0] == pytest.approx(np.nanmax(np.abs(e))) and cx[1] == pytest.approx(np.sqrt(np.nansum(e ** 2)))
-    assert float(cells[4]) == pytest.approx(cx[0], abs=6e-5)
+    ts, s = result.timeseries, result.summary
+    for i, axis in enumerate("xy"):  # peak |ZMP - mu| / sigma straight from the time series
+        peak = np.nanmax(np.abs(ts["zmp_contacts_m"][:, i] - ts["zmp_ref_m"][:, i]))
+        assert float(cells[1 + i]) == pytest.approx(peak / s["zmp"][axis]["sigma_m"], abs=6e-4)
+        e = ts["com_meas_m"][:, i] - ts["com_ref_m"][:, i]
+        assert float(cells[6 + 2 * i]) == pytest.approx(1e3 * np.max(np.abs(e)), abs=6e-3)  # ||c~||_inf [mm]
+        assert float(cells[7 + 2 * i]) == pytest.approx(np.sqrt(np.sum(e ** 2)), abs=6e-5)  # ||c~||_2 [m]
+    assert "| robust |" in text
 
 
 def test_report_cli_rejects_bad_options(tmp_path, capsys):

@@ -119,16 +119,6 @@ def _load(name: str, options: ReportOptions) -> Any:
     return scenario
 
 
-def com_tracking_errors(ts: dict[str, np.ndarray], axis: int) -> tuple[float, float]:
-    """(||c~||_inf, ||c~||_2) of the measured CoM vs the reference on one axis, the paper's
-    Tables II/III definitions on 1 ms samples (2-norm = sqrt(sum of squares), no dt)."""
-    e = np.asarray(ts["com_meas_m"], dtype=float)[:, axis] - np.asarray(ts["com_ref_m"], dtype=float)[:, axis]
-    e = e[np.isfinite(e)]
-    if e.size == 0:
-        return float("nan"), float("nan")
-    return float(np.max(np.abs(e))), float(np.linalg.norm(e))
-
-
 def _ratio(summary: dict, axis: str, key: str) -> float | None:
     z = (summary.get("zmp") or {}).get(axis) or {}
     value, sigma = z.get(key), z.get("sigma_m")
@@ -285,30 +275,16 @@ def _compare_section(page: _Page, out_dir: Path, options: ReportOptions, log: Ca
                      progress: bool) -> None:
     if not options.compare_scenario:
         return
-    from .control.registry import available_controllers
+    from .scenario.comparison import compare, format_table
 
     base = _load(options.compare_scenario, options)
     page.add("## 5. Controller comparison on the full body (paper Tables II/III analog)", "",
-             f"Scenario `{options.compare_scenario}` ({base.duration_s:g} s), same pushes for every controller. "
-             "The paper's claim (LIPM only): the H-infinity designs track the CoM better but their ZMP leaves the "
-             "support, the robust controller keeps it inside.", "")
-    built = set(available_controllers())
-    rows = []
-    for controller in options.controllers:
-        if controller not in built:
-            rows.append([controller, "not built"] + ["--"] * 8)
-            continue
-        log(f"report: comparison, controller {controller}")
-        result = _run(base.model_copy(update={"controller": controller}), progress)
-        s, ts = result.summary, result.timeseries
-        cx, cy = com_tracking_errors(ts, 0), com_tracking_errors(ts, 1)
-        rows.append([controller, _f(_ratio(s, "x", "peak_error_m")), _f(_ratio(s, "y", "peak_error_m")),
-                     _f(s.get("min_support_margin_m"), "{:.1f}", 1e3), _f(cx[0], "{:.4f}"), _f(cx[1], "{:.4f}"),
-                     _f(cy[0], "{:.4f}"), _f(cy[1], "{:.4f}"), "yes" if s.get("zmp_left_support") else "no",
-                     "yes" if s.get("fell") else "no"])
-    page.table(["controller", "peak ZMP err x / sigma", "peak ZMP err y / sigma", "min margin [mm]",
-                "||c~_x||_inf [m]", "||c~_x||_2 [m]", "||c~_y||_inf [m]", "||c~_y||_2 [m]", "ZMP left support",
-                "fell"], rows)
+             f"Scenario `{options.compare_scenario}` ({base.duration_s:g} s), same pushes for every controller "
+             "(`wholebody compare`). The paper's claim (LIPM only): the H-infinity designs track the CoM better "
+             "but their ZMP leaves the support; the robust controller keeps it inside.", "")
+    log(f"report: comparison of {', '.join(options.controllers)}")
+    rows = compare(base, list(options.controllers), progress=progress)
+    page.add(format_table(rows), "")
 
 
 def write_report(out_dir: str | Path, options: ReportOptions = ReportOptions(), *,
