@@ -121,3 +121,38 @@ def test_replay_cli_rejects_a_non_run(tmp_path, capsys):
 
     assert main(["replay", str(tmp_path), "--html", str(tmp_path / "x.html")]) == 2
     assert capsys.readouterr().err.strip() == f"error: run_dir: {tmp_path} has no metadata.json; not a recorded run"
+
+
+@pytest.mark.physics
+def test_cli_run_out_twice_gives_identical_files(tmp_path):
+    """`wholebody run SCENARIO --out DIR` twice on a short Talos push: every file identical
+    (timing.json aside), and the directory reads back with the run's summary."""
+    from wholebody.cli import main
+
+    scenario = tmp_path / "push.yaml"
+    scenario.write_text("robot: talos\ncontroller: robust\nduration_s: 0.4\n"
+                        "pushes:\n  - {start_s: 0.1, duration_s: 0.1, force_n: [0, 40, 0]}\n")
+    for name in ("a", "b"):
+        assert main(["run", str(scenario), "--json", "--out", str(tmp_path / name)]) == 0
+    da, db = _digests(tmp_path / "a"), _digests(tmp_path / "b")
+    assert set(da) >= {"timeseries.npz", "metadata.json", "summary.json", "timing.json", "zmp.png"}
+    assert {k: v for k, v in da.items() if k != "timing.json"} == {k: v for k, v in db.items() if k != "timing.json"}
+    back = read_run(tmp_path / "a")
+    assert back.summary["controller"] == "robust" and len(back.timeseries["time_s"]) == 400
+    assert back.metadata["joint_names"] and "realtime_factor" in back.timing
+
+
+def test_replay_of_a_lipm_only_run(tmp_path):
+    """A paper-robot (LIPM-only) run has no meshes: the replay shows the points, polygon and arrow."""
+    from wholebody.record.replay import write_html
+    from wholebody.scenario.loader import load_scenario_text
+    from wholebody.scenario.runner import run_scenario
+
+    result = run_scenario(load_scenario_text(
+        "robot: paper\ncontroller: robust\nduration_s: 1.0\n"
+        "pushes:\n  - {start_s: 0.2, duration_s: 0.1, force_n: [0, 50, 0]}\n"))
+    assert result.timeseries["q_pin"].shape[1] == 0
+    write_run(result, tmp_path / "run", plots=False)
+    info = write_html(tmp_path / "run", tmp_path / "r.html")
+    assert info.robot_nodes == () and info.n_frames == 30  # 1000 samples, t = 0 .. 0.999 s
+    assert "push_arrow" in info.animated_paths and (tmp_path / "r.html").stat().st_size > 500_000
