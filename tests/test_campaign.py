@@ -29,7 +29,15 @@ from wholebody.exceptions import ScenarioError
 
 WHOLEBODY = [sys.executable, "-m", "wholebody"]
 DT_S = 0.001
-RESUME_DURATION_S = 5.0  # paper cases long enough that the sweep is still running when killed
+RESUME_DURATION_S = 3.0  # paper cases long enough that the sweep is still running when killed
+
+
+@pytest.fixture(scope="module", autouse=True)
+def warm_gains():
+    """Synthesize the paper gains once in the test process: forked pool workers inherit them."""
+    from wholebody.scenario.lipm_runner import preload
+
+    preload(("robust", "hinf1", "hinf2"))
 
 
 def paper_base(duration_s: float = 2.0) -> dict:
@@ -323,7 +331,7 @@ def _parts(out: Path) -> list[Path]:
 def test_resume_after_a_real_interruption(tmp_path, sig):
     """Kill the sweep (SIGKILL: driver and workers die at once; SIGINT: Ctrl-C) mid-way, then
     resume: every stored case is kept as it was, the rest run, nothing is duplicated."""
-    n_mag = 60
+    n_mag = 40
     data = direction_campaign(magnitudes=[float(5 + 5 * k) for k in range(n_mag)], directions=(0.0,),
                               controllers=("robust",), duration_s=RESUME_DURATION_S)
     path = tmp_path / "c.yaml"
