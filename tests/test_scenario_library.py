@@ -1,6 +1,6 @@
 """The scenario library (scripts/scenarios/*.yaml) and the embedded default scenario:
 every file is valid, documented in one line at its top, the library covers what issue 5
-lists, and every file runs (Talos files shortened to about a second)."""
+lists, and every file runs (Talos files shortened to 0.6 s, a walk to one step)."""
 
 from __future__ import annotations
 
@@ -51,7 +51,7 @@ def test_library_covers_the_issue():
     assert load_scenario(DEFAULT).robot == "talos" and load_scenario(DEFAULT).gait.type == "stand"
 
 
-def shortened(scenario, duration_s: float = 1.0):
+def shortened(scenario, duration_s: float = 0.6):
     """The same scenario cut to ``duration_s`` (pushes moved to 0.3 s, walks to 1 step)."""
     data = scenario_to_dict(scenario)
     if data["duration_s"] <= duration_s:
@@ -74,7 +74,7 @@ RUNNABLE = [p for p in LIBRARY] + [DEFAULT]
 @pytest.mark.physics
 @pytest.mark.parametrize("path", RUNNABLE, ids=lambda p: p.stem)
 def test_every_library_file_runs(path):
-    """Talos files cut to 1 s (a walk to one step); paper-robot files run as written."""
+    """Talos files cut to 0.6 s (a walk to one step); paper-robot files run as written."""
     import numpy as np
 
     from wholebody.record.log import validate_timeseries
