@@ -40,7 +40,9 @@ function wbState(t) {
   var base = wbNode('meshcat/robot/visuals/base_link_0').position;
   var arrow = wbNode('meshcat/push_arrow');
   var zmp = wbNode('meshcat/zmp_measured').position;
-  return {t: t, base: [base.x, base.y, base.z], zmp: [zmp.x, zmp.y, zmp.z],
+  var edges = 0, edge0 = wbNode('meshcat/support_polygon/edge_0');
+  for (var e = 0; e < 8; e++) { if (wbNode('meshcat/support_polygon/edge_' + e).visible) edges++; }
+  return {t: t, edges: edges, edge0: [edge0.position.x, edge0.position.y, edge0.scale.x], base: [base.x, base.y, base.z], zmp: [zmp.x, zmp.y, zmp.z],
           arrow_visible: arrow.visible, arrow_pos: [arrow.position.x, arrow.position.y, arrow.position.z],
           arrow_scale_y: arrow.scale.y};
 }
@@ -134,6 +136,12 @@ def test_scene_loads_with_expected_frames_in_chromium(replay):
         k = int(round(state["t"] * FPS))
         np.testing.assert_allclose(state["base"], q[idx[k], :3], atol=1e-5)  # base_link visual at the root
         np.testing.assert_allclose(state["zmp"][:2], run.timeseries["zmp_contacts_m"][idx[k]], atol=1e-6)
+        # the support polygon: one visible edge per vertex, edge 0 from vertex 0 to vertex 1
+        verts = run.timeseries["support_polygon_m"][idx[k]]
+        verts = verts[np.isfinite(verts).all(axis=1)]
+        assert state["edges"] == len(verts) >= 4
+        np.testing.assert_allclose(state["edge0"][:2], 0.5 * (verts[0] + verts[1]), atol=1e-6)
+        assert state["edge0"][2] == pytest.approx(np.linalg.norm(verts[1] - verts[0]), rel=1e-6)
     off, on = out["states"][0], out["states"][2]
     assert off["arrow_visible"] is False and on["arrow_visible"] is True
     f = run.timeseries["push_force_n"][idx[int(round(t_push * FPS))]]
