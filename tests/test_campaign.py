@@ -422,3 +422,12 @@ def test_a_talos_case_runs_through_the_pool(tmp_path):
         assert row["pushes.0.energy_l2"] == pytest.approx(300.0, rel=1e-6)
         assert row["realtime_factor"] > 0
     assert len({r["worker"] for r in rows}) == 1  # one worker process, model loaded once
+
+
+@pytest.mark.parametrize("path", sorted((Path(__file__).resolve().parent.parent / "scripts" / "campaigns").glob("*.yaml")),
+                         ids=lambda p: p.name)
+def test_shipped_campaigns_expand_into_valid_scenarios(path):
+    spec = load_campaign(path)
+    cases = expand(spec)
+    assert len(cases) == spec.n_cases  # no accidental duplicates
+    assert len({c.case_id for c in cases}) == len(cases)

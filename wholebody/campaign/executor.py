@@ -315,11 +315,11 @@ def _run_dask(todo: list[Case], scheduler: Any, warm: tuple[tuple[str, ...], tup
 
     own = not isinstance(scheduler, Client)
     client = Client(scheduler) if own else scheduler
+    futures: list[Any] = []
     try:
         client.register_plugin(_warm_up_plugin(*warm), name="wholebody-warm-up")
         token = uuid.uuid4().hex[:8]
         by_key: dict[str, Case] = {}
-        futures = []
         for case in todo:
             key = f"wholebody-case-{case.case_id}-{token}"
             futures.append(client.submit(run_case, case.case_id, case.scenario, runner, key=key, pure=False))
@@ -337,8 +337,7 @@ def _run_dask(todo: list[Case], scheduler: Any, warm: tuple[tuple[str, ...], tup
                 fut.release()
             record(outcomes)
     except BaseException:
-        if own:
-            client.cancel(futures if "futures" in locals() else [])
+        client.cancel(futures)  # Ctrl-C: do not leave our cases running on a shared cluster
         raise
     finally:
         if own:
