@@ -86,7 +86,8 @@ def test_every_library_file_runs(path):
     result = run_scenario(scenario)
     s, ts = result.summary, validate_timeseries(result.timeseries)  # every contract channel, right shapes
     dt = result.metadata.get("dt_s", 0.001)
-    assert len(ts["time_s"]) == int(round(scenario.duration_s / dt))
+    n_full = int(round(scenario.duration_s / dt))
+    assert len(ts["time_s"]) == n_full or (result.fell and len(ts["time_s"]) < n_full)  # a fall ends the run early
     assert s["robot"] == scenario.robot and s["controller"] == scenario.controller
     assert len(s["pushes"]) == len(scenario.pushes)
     assert isinstance(s["fell"], bool) and s["fell"] == result.fell
