@@ -46,6 +46,7 @@ class Bracket:
     hi: float | None = None          # smallest failing magnitude (None: nothing failed)
     lo_row: dict | None = None
     evaluated: list = field(default_factory=list)
+    errors: list = field(default_factory=list)  # magnitudes whose run raised (counted as failures)
 
     def next_probe(self, max_force: float, resolution_n: float) -> float | None:
         if not self.evaluated:
@@ -127,7 +128,7 @@ def main() -> int:
     if scheduler is None:  # one Dask LocalCluster for every round: workers stay warm between rounds
         from distributed import Client, LocalCluster
 
-        cluster = LocalCluster(n_workers=args.workers, threads_per_worker=1, processes=True, dashboard_address=None)
+        cluster = LocalCluster(n_workers=args.workers, threads_per_worker=1, processes=True, dashboard_address=":0")
         client = scheduler = Client(cluster)
     for round_k in range(args.iterations + 1):
         probes: dict[tuple[str, float, float], list[tuple[str, float, str]]] = {}
@@ -143,14 +144,18 @@ def main() -> int:
         rows = {r["case_id"]: r for r in store.read().to_pylist()}
         for case, (key, users) in zip(cases, probes.items()):
             row = rows[case.case_id]
-            if row["status"] != "ok":
+            failed_run = row["status"] != "ok"
+            if failed_run:
                 print(f"error in {key}: {row['error']}", file=sys.stderr)
                 passed_inside = passed_survived = False
             else:
                 passed_inside = not row.get("zmp_left_support")
                 passed_survived = not row.get("fell")
             for ctrl, direction, crit in users:
-                brackets[(ctrl, direction, crit)].add(key[2], passed_inside if crit == "inside" else passed_survived, row)
+                br = brackets[(ctrl, direction, crit)]
+                br.add(key[2], passed_inside if crit == "inside" else passed_survived, row)
+                if failed_run:
+                    br.errors.append(key[2])
         print(f"round {round_k}: {len(cases)} probes ({report.ran} run, {report.skipped} from the store), "
               f"{time.perf_counter() - t0:.0f} s elapsed", file=sys.stderr)
     store.compact()
@@ -162,13 +167,14 @@ def main() -> int:
         f"Admissible push per controller and direction: robot `{args.robot}`, standing, {args.profile} "
         f"{args.push_duration} s at {'`' + args.link + '`' if args.link else 'the CoM'}, start {args.push_start} s, "
         f"scenario {args.duration} s; bisection on the magnitude in [0, {args.max_force:g}] N to {args.resolution:g} N "
-        f"or {args.iterations} rounds. Bracket = [largest pass, smallest fail] N (`>=`: the upper end passed). "
+        f"or {args.iterations} rounds. Bracket = [largest pass, smallest fail] N (`>=`: the upper end passed; "
+        f"a run that raised counts as a failure of both criteria and is listed in the last column). "
         f"energy_l2 of the largest pass from the run summary; /gamma: divided by gamma_certified of the robust "
         f"controller on the push axis (x: {gammas['x']:.4g}, y: {gammas['y']:.4g}; axis-aligned directions only). "
         f"{n_runs} runs, {time.perf_counter() - t0:.0f} s.",
         "",
-        "| controller | direction [deg] | ZMP strictly inside [N] | energy_l2 | /gamma | survived (no fall) [N] | energy_l2 | /gamma |",
-        "|---|---|---|---|---|---|---|---|",
+        "| controller | direction [deg] | ZMP strictly inside [N] | energy_l2 | /gamma | survived (no fall) [N] | energy_l2 | /gamma | runs that raised [N] |",
+        "|---|---|---|---|---|---|---|---|---|",
     ]
     for ctrl in controllers:
         for d in directions:
@@ -185,6 +191,8 @@ def main() -> int:
                 gamma = gammas.get(axis) if axis else None
                 cells.append(f"{energy:.4g}" if energy is not None else "-")
                 cells.append(f"{energy / gamma:.3g}" if energy is not None and gamma else "-")
+            raised = sorted(set(brackets[(ctrl, d, "inside")].errors + brackets[(ctrl, d, "survived")].errors))
+            cells.append(", ".join(f"{m:g}" for m in raised) or "-")
             lines.append(f"| {ctrl} | {d:g} | " + " | ".join(cells) + " |")
     text = "\n".join(lines) + "\n"
     print(text)

@@ -364,17 +364,20 @@ def test_resume_after_a_real_interruption(tmp_path, sig):
 
 
 def test_local_cluster_gives_the_same_rows_as_the_pool(pool_results, tmp_path):
+    """`wholebody sweep --scheduler ADDRESS` on a Dask LocalCluster: same cases, same numbers."""
     distributed = pytest.importorskip("distributed")
     out, _, _ = pool_results
-    spec = load_campaign(out / "campaign.yaml")
-    cases = expand(spec)[:6]
     with distributed.LocalCluster(n_workers=2, threads_per_worker=1, processes=True,
-                                  dashboard_address=None) as cluster:
-        report = run_cases(cases, store_for(spec, tmp_path), scheduler=cluster.scheduler_address)
-    assert (report.ok, report.errors, report.not_run) == (6, 0, 0)
+                                  dashboard_address=":0") as cluster:
+        proc = subprocess.run(WHOLEBODY + ["sweep", str(out / "campaign.yaml"), "--out", str(tmp_path), "--json",
+                                           "--no-summary", "--scheduler", cluster.scheduler_address],
+                              capture_output=True, text=True, timeout=240)
+    assert proc.returncode == 0, proc.stderr
+    report = json.loads(proc.stdout)
+    assert (report["ok"], report["errors"], report["not_run"]) == (18, 0, 0)
     dask_rows = {r["case_id"]: r for r in ResultStore(tmp_path).read().to_pylist()}
     pool_rows = {r["case_id"]: r for r in ResultStore(out).read().to_pylist()}
-    assert set(dask_rows) == {c.case_id for c in cases}
+    assert set(dask_rows) == set(pool_rows)
     for cid, row in dask_rows.items():
         for key in ("fell", "zmp_left_support", "zmp.x.peak_error_m", "zmp.y.peak_error_m",
                     "min_support_margin_m", "pushes.0.energy_l2"):
