@@ -56,29 +56,30 @@ def main() -> None:
     full = TalosRun(scenario)
     with_ik = TalosRun(scenario, controller=IkRigid())
     bare = PyBulletBackend(full.model, full.q0, full.settings)
-    t_bare, t_full, t_ik = [], [], []
+    variants = {
+        "bare stepSimulation": lambda k: bare.step(),
+        "full loop (rigid)": full.step,
+        "full loop + PlaCo IK": with_ik.step,
+    }
+    wall = {name: [] for name in variants}
+    cpu = {name: [] for name in variants}
     k = 0
     for _ in range(args.blocks):
-        t0 = time.perf_counter()
-        for _ in range(args.block):
-            bare.step()
-        t_bare.append((time.perf_counter() - t0) / args.block)
-        t0 = time.perf_counter()
-        for j in range(args.block):
-            full.step(k + j)
-        t_full.append((time.perf_counter() - t0) / args.block)
-        t0 = time.perf_counter()
-        for j in range(args.block):
-            with_ik.step(k + j)
-        t_ik.append((time.perf_counter() - t0) / args.block)
+        for name, step in variants.items():
+            t0, c0 = time.perf_counter(), time.process_time()
+            for j in range(args.block):
+                step(k + j)
+            cpu[name].append((time.process_time() - c0) / args.block)
+            wall[name].append((time.perf_counter() - t0) / args.block)
         k += args.block
-    mb, mf, mi = (statistics.median(x) for x in (t_bare, t_full, t_ik))
     print(f"steps per variant: {n_total} in {args.blocks} alternating blocks of {args.block}")
-    print(f"bare stepSimulation      median {mb * 1e3:.3f} ms/step   real-time factor {1e-3 / mb:.2f}")
-    print(f"full loop (rigid)        median {mf * 1e3:.3f} ms/step   real-time factor {1e-3 / mf:.2f}"
-          f"   ratio full/bare {mf / mb:.3f}  (overhead {100 * (mf / mb - 1):.1f} %)")
-    print(f"full loop + PlaCo IK     median {mi * 1e3:.3f} ms/step   real-time factor {1e-3 / mi:.2f}"
-          f"   ratio ik/bare {mi / mb:.3f}  (overhead {100 * (mi / mb - 1):.1f} %)")
+    print("medians per 1 ms physics step; CPU time (process_time) is robust to other load on the machine")
+    base_w = statistics.median(wall["bare stepSimulation"])
+    base_c = statistics.median(cpu["bare stepSimulation"])
+    for name in variants:
+        mw, mc = statistics.median(wall[name]), statistics.median(cpu[name])
+        print(f"{name:22s} wall {mw * 1e3:6.3f} ms (RTF {1e-3 / mw:5.2f}, x{mw / base_w:5.3f})   "
+              f"cpu {mc * 1e3:6.3f} ms (RTF {1e-3 / mc:5.2f}, x{mc / base_c:5.3f}, overhead {100 * (mc / base_c - 1):5.1f} %)")
     drift = np.linalg.norm(full.ts["q_pin"][k - 1, :3] - full.ts["q_pin"][0, :3])
     print(f"(sanity: full-loop robot base drift over the run {drift * 1e3:.3f} mm, fell={full.fall.outcome().fell})")
     full.close()

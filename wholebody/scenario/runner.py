@@ -182,8 +182,8 @@ def _measured_state(m: Any) -> MeasuredState:
         time_s=m.time_s, q_pin=m.q_pin, v_pin=m.v_pin, com_in_world_m=m.com_in_world_m,
         com_vel_in_world_mps=m.com_vel_in_world_mps, zmp_in_world_m=np.array(m.zmp_contacts_in_world_m),
         zmp_ft_in_world_m=np.array(m.zmp_ft_in_world_m), contact_left=m.contact["left"],
-        contact_right=m.contact["right"], force_left_n=m.force_in_world_n["left"],
-        force_right_n=m.force_in_world_n["right"], left_sole_in_world=m.sole_in_world["left"],
+        contact_right=m.contact["right"], force_left_n=np.array(m.force_in_world_n["left"]),
+        force_right_n=np.array(m.force_in_world_n["right"]), left_sole_in_world=m.sole_in_world["left"],
         right_sole_in_world=m.sole_in_world["right"], support_polygon_in_world_m=m.support_polygon_m,
         support_margin_m=m.support_margin_m,
     )

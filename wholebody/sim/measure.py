@@ -37,7 +37,7 @@ class Measurement:
     com_in_world_m: np.ndarray
     com_vel_in_world_mps: np.ndarray
     sole_in_world: dict
-    force_in_world_n: dict          # floor force on each foot (contact points)
+    force_in_world_n: dict          # floor force on each foot (contact points), 3-tuples
     normal_force_n: dict
     cop_in_world_m: dict            # per-foot CoP from contact points (x, y)
     cop_ft_in_world_m: dict         # per-foot CoP from the ankle F/T sensor
@@ -81,7 +81,8 @@ class Sensors:
             axis_in_joint = np.array(model.data.joints[self._ankle_jid[s]].S).reshape(6, -1)[3:, 0]
             sensor_in_sole = sole.inverse().act(self._sensor_in_link[s])
             axis_in_sole = sole.rotation.T @ axis_in_joint
-            self._foot_points_in_sole[s] = (sensor_in_sole, model.feet[s].com_in_sole_m, axis_in_sole)
+            self._foot_points_in_sole[s] = (tuple(sensor_in_sole.tolist()), tuple(model.feet[s].com_in_sole_m.tolist()),
+                                            tuple(axis_in_sole.tolist()))
         self._corners = {s: model.feet[s].corners_in_sole_m for s in SIDES}
         self._com_in_sole = {s: model.feet[s].com_in_sole_m for s in SIDES}
         self._foot_mass = {s: model.feet[s].mass_kg for s in SIDES}
@@ -93,45 +94,43 @@ class Sensors:
         self._lines: list = []
 
     def read(self) -> Measurement:
-        """Read all sensors after a physics step."""
+        """Read all sensors after a physics step (hot path: pure-Python floats where the
+        arrays are 3-vectors)."""
         pin, model, data = self._pin, self.model.model, self.model.data
         b = self.backend
         q, v = self.q, self.v
         b.read(q, v)
-        pin.forwardKinematics(model, data, q, v)
-        com = np.array(pin.centerOfMass(model, data, q, v, False))
+        com = np.array(pin.centerOfMass(model, data, q, v, False))  # runs forward kinematics (q, v)
         com_vel = np.array(data.vcom[0])
         contacts = b.foot_contacts()
         wrenches, motor = b.ankle_wrenches()
         g = self._g
         soles, forces, fzs, cops, cops_ft, fzs_ft, contact, tilt, lift = {}, {}, {}, {}, {}, {}, {}, {}, {}
         for i, s in enumerate(SIDES):
-            T = pin.updateFramePlacement(model, data, self._sole_fid[s])
-            H = T.homogeneous
+            H = pin.updateFramePlacement(model, data, self._sole_fid[s]).homogeneous
             soles[s] = H
+            (r00, r01, r02, tx), (r10, r11, r12, ty), (r20, r21, r22, tz), _ = H.tolist()
             pts = contacts[s]
             fz, cx, cy = cop_from_contact_points(pts)
             fzs[s] = fz
             cops[s] = (cx, cy)
-            if pts:
-                forces[s] = np.array([sum(pt[4][0] for pt in pts), sum(pt[4][1] for pt in pts),
-                                      sum(pt[4][2] for pt in pts)])
-            else:
-                forces[s] = np.zeros(3)
+            forces[s] = (sum(pt[4][0] for pt in pts), sum(pt[4][1] for pt in pts), sum(pt[4][2] for pt in pts))
             in_contact = fz > CONTACT_FORCE_THRESHOLD_N
             contact[s] = in_contact
-            r22 = H[2, 2]
             tilt[s] = math.acos(r22 if r22 < 1.0 else 1.0)
-            lift[s] = H[2, 3] - self._rest_height[s]
+            lift[s] = tz - self._rest_height[s]
             if in_contact:
-                R = H[:3, :3]
-                sensor_in_sole, com_in_sole, axis_in_sole = self._foot_points_in_sole[s]
-                sensor_point = R @ sensor_in_sole + H[:3, 3]
-                foot_com = R @ com_in_sole + H[:3, 3]
-                Fg, Mg = floor_wrench_from_ankle_sensor(wrenches[i], motor[i], R @ axis_in_sole, self._foot_mass[s],
+                (sx, sy, sz), (fx, fy, fzc), (ax, ay, az) = self._foot_points_in_sole[s]
+                sensor_point = (r00 * sx + r01 * sy + r02 * sz + tx, r10 * sx + r11 * sy + r12 * sz + ty,
+                                r20 * sx + r21 * sy + r22 * sz + tz)
+                foot_com = (r00 * fx + r01 * fy + r02 * fzc + tx, r10 * fx + r11 * fy + r12 * fzc + ty,
+                            r20 * fx + r21 * fy + r22 * fzc + tz)
+                axis = (r00 * ax + r01 * ay + r02 * az, r10 * ax + r11 * ay + r12 * az,
+                        r20 * ax + r21 * ay + r22 * az)
+                Fg, Mg = floor_wrench_from_ankle_sensor(wrenches[i], motor[i], axis, self._foot_mass[s],
                                                         foot_com, sensor_point, g)
                 cops_ft[s] = cop_from_wrench(Fg, Mg, sensor_point)
-                fzs_ft[s] = float(Fg[2])
+                fzs_ft[s] = Fg[2]
             else:
                 cops_ft[s] = (math.nan, math.nan)
                 fzs_ft[s] = 0.0
@@ -139,7 +138,7 @@ class Sensors:
         zmp_ft = combine_cops((fzs_ft["left"], fzs_ft["right"]), (cops_ft["left"], cops_ft["right"]))
         polygon = self._support(soles, contact)
         margin = self._margin(zmp, polygon)
-        r22 = pin.updateFramePlacement(model, data, self._trunk_fid).rotation[2, 2]
+        r22 = float(pin.updateFramePlacement(model, data, self._trunk_fid).rotation[2, 2])
         trunk_tilt = math.acos(r22 if r22 < 1.0 else 1.0)
         return Measurement(
             time_s=b.time_s, q_pin=q.copy(), v_pin=v.copy(), com_in_world_m=com, com_vel_in_world_mps=com_vel,

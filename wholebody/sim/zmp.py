@@ -24,8 +24,6 @@ from __future__ import annotations
 import math
 from typing import Sequence
 
-import numpy as np
-
 NAN2 = (math.nan, math.nan)
 
 
@@ -63,14 +61,14 @@ def combine_cops(normal_forces_n: Sequence[float], cops_m: Sequence[tuple[float,
 
 
 def floor_wrench_from_ankle_sensor(
-    reaction_wrench_in_world: np.ndarray,
+    reaction_wrench_in_world: Sequence[float],
     motor_torque_nm: float,
-    joint_axis_in_world: np.ndarray,
+    joint_axis_in_world: Sequence[float],
     foot_mass_kg: float,
-    foot_com_in_world_m: np.ndarray,
-    sensor_point_in_world_m: np.ndarray,
+    foot_com_in_world_m: Sequence[float],
+    sensor_point_in_world_m: Sequence[float],
     gravity_mps2: float = 9.81,
-) -> tuple[np.ndarray, np.ndarray]:
+) -> tuple[tuple[float, float, float], tuple[float, float, float]]:
     """Floor wrench on a foot (force, moment about ``sensor_point``) from the ankle sensor.
 
     Args:
@@ -80,23 +78,25 @@ def floor_wrench_from_ankle_sensor(
         motor_torque_nm: applied motor torque about the joint axis.
         joint_axis_in_world: unit joint axis.
         foot_mass_kg, foot_com_in_world_m: the body below the sensor.
+
+    Pure Python floats (it runs twice per 1 ms step); returns (force, moment) 3-tuples.
     """
     w = -gravity_mps2 * foot_mass_kg  # weight (0, 0, w)
     f = reaction_wrench_in_world
     a = joint_axis_in_world
-    force_floor = np.array([-f[0], -f[1], -f[2] - w])
+    force_floor = (-f[0], -f[1], -f[2] - w)
     # lever = c_foot - r ; lever x (0, 0, w) = (ly w, -lx w, 0)
     lx = foot_com_in_world_m[0] - sensor_point_in_world_m[0]
     ly = foot_com_in_world_m[1] - sensor_point_in_world_m[1]
-    moment_floor = np.array([
+    moment_floor = (
         -(f[3] + motor_torque_nm * a[0]) - ly * w,
         -(f[4] + motor_torque_nm * a[1]) + lx * w,
         -(f[5] + motor_torque_nm * a[2]),
-    ])
+    )
     return force_floor, moment_floor
 
 
-def cop_from_wrench(force_n: np.ndarray, moment_nm: np.ndarray, point_m: np.ndarray,
+def cop_from_wrench(force_n: Sequence[float], moment_nm: Sequence[float], point_m: Sequence[float],
                     floor_z_m: float = 0.0, min_normal_force_n: float = 1e-6) -> tuple[float, float]:
     """Point of the floor plane z = floor_z where the wrench (force, moment about ``point``)
     has no horizontal moment: the CoP. NaN if the normal force is ~0."""
