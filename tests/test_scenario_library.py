@@ -4,6 +4,7 @@ lists, and every file runs (Talos files shortened to 0.6 s, a walk to one step).
 
 from __future__ import annotations
 
+import re
 from pathlib import Path
 
 import pytest
@@ -104,3 +105,54 @@ def test_every_library_file_runs(path):
             ratio = s["zmp"][axis]["peak_error_m"] / s["zmp"][axis]["sigma_m"]
             assert ratio == pytest.approx(e, rel=1e-6)
         assert s["zmp_left_support"] == (max(energy.values()) > 1.0)
+
+
+def _run_in_pty(args: list[str], timeout_s: float = 180.0) -> tuple[int, str]:
+    """Run a command with stdout/stderr on a pseudo-terminal (as a person at a shell)."""
+    import os
+    import pty
+    import select
+    import subprocess
+    import sys
+    import time
+
+    import fcntl
+    import struct
+    import termios
+
+    master, slave = pty.openpty()
+    fcntl.ioctl(slave, termios.TIOCSWINSZ, struct.pack("HHHH", 24, 100, 0, 0))  # 24 x 100 terminal
+    proc = subprocess.Popen([sys.executable, "-m", "wholebody", *args], stdout=slave, stderr=slave, close_fds=True)
+    os.close(slave)
+    chunks, deadline = [], time.monotonic() + timeout_s
+    while time.monotonic() < deadline:
+        ready, _, _ = select.select([master], [], [], 0.5)
+        if ready:
+            try:
+                data = os.read(master, 65536)
+            except OSError:
+                break
+            if not data:
+                break
+            chunks.append(data)
+        elif proc.poll() is not None:
+            break
+    os.close(master)
+    return proc.wait(timeout=30), b"".join(chunks).decode("utf-8", "replace")
+
+
+@pytest.mark.physics
+def test_progress_bar_on_a_terminal_quiet_under_json(tmp_path):
+    """A run longer than 2 s shows a tqdm bar on a terminal; --json prints only the JSON object."""
+    import json
+
+    path = tmp_path / "long.yaml"
+    path.write_text("# 2.05 s standing\nrobot: talos\ncontroller: robust\nduration_s: 2.05\n")
+    code, text = _run_in_pty(["run", str(path)])
+    assert code == 0, text
+    assert "simulated 2.050 s" in text and re.search(r"simulating: +\d+%\|", text)  # a tqdm bar
+    code, text = _run_in_pty(["run", str(path), "--json"])
+    assert code == 0, text
+    assert "%|" not in text
+    obj = json.loads(text[text.index("{"):text.rindex("}") + 1])
+    assert obj["duration_s"] == 2.05 and obj["fell"] is False
