@@ -13,7 +13,7 @@ import os
 from typing import Any
 
 
-def _meshcat() -> Any:
+def require_meshcat() -> Any:
     try:
         import meshcat
         import meshcat.servers.zmqserver  # noqa: F401  (create_command, VIEWER_ROOT)
@@ -31,7 +31,7 @@ class OfflineWindow:
     web_url = ""
 
     def __init__(self) -> None:
-        _meshcat()
+        require_meshcat()
         from meshcat.servers.tree import SceneTree
 
         self._SceneTree = SceneTree
@@ -122,5 +122,5 @@ body {{ margin: 0; }}
 
 def offline_visualizer() -> Any:
     """A ``meshcat.Visualizer`` drawing into a fresh :class:`OfflineWindow`."""
-    meshcat = _meshcat()
+    meshcat = require_meshcat()
     return meshcat.Visualizer(window=OfflineWindow())

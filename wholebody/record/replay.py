@@ -29,7 +29,7 @@ from typing import Any, Callable
 import numpy as np
 
 from ..exceptions import ParameterError, RobotModelError
-from .meshcat_offline import _meshcat, offline_visualizer
+from .meshcat_offline import require_meshcat, offline_visualizer
 
 DEFAULT_FPS = 30
 ARROW_M_PER_N = 0.004
@@ -117,7 +117,7 @@ def build_scene(vis: Any, timeseries: dict[str, np.ndarray], metadata: dict[str,
                 *, fps: float = DEFAULT_FPS) -> tuple[SceneInfo, Any]:
     """Draw a recorded run into the meshcat visualizer ``vis`` and return
     (info, animation); the caller sends the animation with ``vis.set_animation``."""
-    meshcat = _meshcat()
+    meshcat = require_meshcat()
     import meshcat.geometry as g
     from meshcat.animation import Animation
 
@@ -272,7 +272,7 @@ class LocalServer:
 
 def start_local_server(timeout_s: float = 20.0) -> LocalServer:
     """Start meshcat's server bound to 127.0.0.1 and return its URLs."""
-    _meshcat()
+    require_meshcat()
     proc = subprocess.Popen(
         [sys.executable, "-u", "-m", "wholebody.record.meshcat_server"],
         stdout=subprocess.PIPE, stderr=subprocess.PIPE, start_new_session=True,
@@ -296,7 +296,7 @@ def serve_live(run: Any, *, fps: float = DEFAULT_FPS, announce: Callable[[str], 
     """Replay ``run`` in a live meshcat viewer on 127.0.0.1. With ``wait`` the call blocks
     until Ctrl-C or SIGTERM, then stops the server; otherwise the caller stops it."""
     ts, meta = _load(run)
-    meshcat = _meshcat()
+    meshcat = require_meshcat()
     server = start_local_server()
     try:
         import contextlib
