@@ -10,7 +10,8 @@ import sys
 
 def add_parser(subparsers: argparse._SubParsersAction) -> None:
     p = subparsers.add_parser("report", help="run the key scenarios and write a Markdown validation report",
-                              description=__doc__.splitlines()[0])
+                              description="Run the library's key scenarios and write one Markdown validation page "
+                                          "(DIR/report.md) with its plots.")
     p.add_argument("--out", metavar="DIR", required=True, help="output directory (report.md and plots)")
     p.add_argument("--quick", action="store_true",
                    help="small report: Talos scenarios cut to 1 s, 20 random seeds (for tests and the docs copy)")
