@@ -104,7 +104,13 @@ class WholeBodyIK:
         return the joint configuration in pinocchio order."""
         for _ in range(iterations):
             self.robot.update_kinematics()
-            self.solver.solve(True)
+            try:
+                self.solver.solve(True)
+            except RuntimeError as exc:  # unreachable targets (e.g. a CoM target far outside
+                if "QPError" not in str(exc):  # the feet under hard joint limits): keep the
+                    raise                      # last configuration; a fall is a result, not a crash
+                self.qp_failures = getattr(self, "qp_failures", 0) + 1
+                break
         self.robot.update_kinematics()
         return self.configuration()
 

@@ -32,7 +32,7 @@ from ..exceptions import ParameterError
 from ..gait import support_region as polygon
 
 
-GUARDS = ("none", "freeze", "return")
+GUARDS = ("none", "stiffen", "freeze", "return")
 """Capture guards: what the inner loop does once the ankles cannot capture (see step)."""
 
 
@@ -47,9 +47,10 @@ class InnerLoopGains:
     """
 
     observer_cutoff_hz: float = 40.0
-    k_z_per_s: float = 1.0
+    k_z_per_s: float = 2.0
     support_margin_m: float = 0.01
     guard: str = "none"
+    guard_margin_m: float = 0.05
     guard_return_rate_per_s: float = 2.0
     guard_hold_s: float = 0.3
 
@@ -125,6 +126,15 @@ class ZmpInnerLoop:
         assert self._hull_shrunk is not None
         return self._hull_shrunk
 
+    def guard_region(self, support_polygon_m: np.ndarray) -> np.ndarray:
+        """The support polygon shrunk by ``guard_margin_m`` (cached like :meth:`shrunk_support`)."""
+        v = np.asarray(support_polygon_m, dtype=float)
+        key = np.round(v[np.isfinite(v).all(axis=-1)], 6).tobytes()
+        if key != getattr(self, "_guard_key", None):
+            self._guard_hull = polygon.shrink(polygon.clean_vertices(v), self.gains.guard_margin_m)
+            self._guard_key = key
+        return self._guard_hull
+
     def observe(self, zmp_meas_m: np.ndarray, com_meas_m: np.ndarray, com_vel_meas_mps: np.ndarray) -> np.ndarray:
         """Update and return f_hat from the measured ZMP and CoM state (momentum observer)."""
         cd = np.asarray(com_vel_meas_mps, dtype=float)[:2]
@@ -156,15 +166,20 @@ class ZmpInnerLoop:
         f_hat = self.observe(zmp_meas_m, com_meas_m, com_vel_meas_mps)
         p = np.asarray(zmp_meas_m, dtype=float)[:2]
         self._time_s += self.dt_s
-        # capture guard: the ZMP the ankles would need to stop the divergence now is the
-        # DCM xi = c + c_dot/omega0 shifted by the observed force, xi + f_hat/(m omega0^2);
-        # outside the shrunk polygon no ankle ZMP captures -> stop yielding
-        xi_eff = (np.asarray(com_meas_m, dtype=float)[:2] + np.asarray(com_vel_meas_mps, dtype=float)[:2] / self.omega0
-                  + f_hat / (self.mass_kg * self.omega0**2))
-        if self.gains.guard != "none" and polygon.signed_margin(xi_eff, hull) < 0.0:
+        # capture guard: the measured DCM xi = c + c_dot/omega0 is the point the ankles must reach
+        # to stop the CoM if the force ended now; once it leaves the support polygon shrunk by
+        # guard_margin_m, yielding (spending capture margin) stops for guard_hold_s
+        xi = np.asarray(com_meas_m, dtype=float)[:2] + np.asarray(com_vel_meas_mps, dtype=float)[:2] / self.omega0
+        if self.gains.guard != "none" and polygon.signed_margin(xi, self.guard_region(support_polygon_m)) < 0.0:
             self._guard_until_s = self._time_s + self.gains.guard_hold_s
         guard = self._time_s <= self._guard_until_s
-        if guard:
+        if guard and self.gains.guard == "stiffen":
+            # the LIPM without the force: u is realised only where the push is absent, the rest
+            # of the push goes into the ground reaction (as for the rigid posture)
+            cdd_cmd = self.omega0**2 * (self.c_cmd - u)
+            self.cd_cmd = self.cd_cmd + self.dt_s * cdd_cmd
+            self.c_cmd = self.c_cmd + self.dt_s * self.cd_cmd
+        elif guard:
             if self.gains.guard == "freeze":
                 self.cd_cmd = np.zeros(2)
             else:  # "return": relax the commanded CoM toward the reference

@@ -27,7 +27,7 @@ from .inner_loop import InnerLoopGains, ZmpInnerLoop
 from .interface import BodyTargets, ControllerContext, MeasuredState
 from .robust import design_gains
 
-OPTION_NAMES = ("observer_cutoff_hz", "k_z_per_s", "support_margin_m", "guard", "guard_return_rate_per_s",
+OPTION_NAMES = ("observer_cutoff_hz", "k_z_per_s", "support_margin_m", "guard", "guard_margin_m", "guard_return_rate_per_s",
                 "guard_hold_s", "polygon")
 
 
@@ -35,9 +35,9 @@ class TrackingController:
     """Controller (6) with gain ``name`` on the full body (see module docstring).
 
     Options (scenario ``controller_options`` / keyword arguments): the fields of
-    :class:`~wholebody.control.inner_loop.InnerLoopGains`, and ``polygon``: ``"measured"``
-    (clamp u into the measured support polygon; default for standing) or ``"planned"``
-    (the gait's support region; default for walking).
+    :class:`~wholebody.control.inner_loop.InnerLoopGains`, and ``polygon``: ``"planned"``
+    (default: clamp u into the gait's support region, the feet flat where the plan puts them)
+    or ``"measured"`` (the measured contact polygon; the plan when that one is degenerate).
     """
 
     def __init__(self, name: str, context: ControllerContext | None = None, **options: Any) -> None:
@@ -62,7 +62,7 @@ class TrackingController:
         self.dt_s = float(context.dt_s)
         self._reference = build_reference(context, state)
         if self._polygon_mode is None:
-            self._polygon_mode = "planned" if self._reference.is_walking else "measured"
+            self._polygon_mode = "planned"
         self._inner = ZmpInnerLoop(self._gains, params.mass_kg, params.omega0, self.dt_s)
         self._inner.reset(state.com_in_world_m, state.com_vel_in_world_mps)
         self._inner.reference_com_m = self._reference.com_m[0].copy()
@@ -79,12 +79,13 @@ class TrackingController:
         x_hat = np.array([[c[0], cd[0]], [c[1], cd[1]]])
         phi = np.array([[ref.com_m[k, 0], ref.com_vel_mps[k, 0]], [ref.com_m[k, 1], ref.com_vel_mps[k, 1]]])
         u_des = self.law.zmp_command(ref.zmp_m[k], phi, x_hat)
-        if self._polygon_mode == "planned" or len(state.support_polygon_in_world_m) < 3:
-            polygon = ref.support_polygon(k)
-        else:
-            polygon = state.support_polygon_in_world_m
+        planned = ref.support_polygon(k)
+        polygon = planned if self._polygon_mode == "planned" else state.support_polygon_in_world_m
         inner.reference_com_m = ref.com_m[k]
-        out = inner.step(u_des, state.zmp_in_world_m, c, cd, polygon)
+        try:
+            out = inner.step(u_des, state.zmp_in_world_m, c, cd, polygon)
+        except ParameterError:  # measured polygon degenerate (a foot tipping on an edge): use the plan
+            out = inner.step(u_des, state.zmp_in_world_m, c, cd, planned)
         self.last = out
         return self._targets(k, out.com_cmd_in_world_m, out.zmp_cmd_in_world_m)
 

@@ -1,0 +1,149 @@
+#!/usr/bin/env python
+"""Largest push energy that keeps the ZMP strictly inside the support polygon, per controller,
+axis and shape, in units of gamma_certified of the robust controller on that axis (issue 4).
+
+For each (controller, axis, shape) a bisection on E (the scenario's ``energy_gamma``) finds the
+largest E whose standing run keeps ``zmp_left_support`` false (the measured ZMP never reaches the
+edge of the support polygon). Shapes: ``worst_case`` (eq. (16) for the robust K), ``rectangle``
+and ``half_sine`` of ``--duration`` seconds (0.1 s), pushes at the CoM in +x / +y.
+Next to each full-body value: the LIPM-only value of the same controller and shape (E at which
+the linear model (7) reaches |z| = sigma), and the controller's own gamma_certified / gamma_robust.
+
+Usage:
+  python scripts/admissible_energy.py --controllers robust,hinf1,hinf2,hinf3,hinf4,dcm,rigid \
+      --axes x,y --shapes worst_case,rectangle,half_sine --iterations 6 --jobs 2 --md out.md
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import math
+import time
+from concurrent.futures import ProcessPoolExecutor
+
+BRACKETS = {"worst_case": (0.3, 3.0), "rectangle": (0.05, 4.0), "half_sine": (0.05, 5.0)}
+START_S = 0.3
+
+
+def _inside(args: tuple) -> tuple:
+    """One run: (controller, axis, shape, E, duration) -> (key, E, inside, fell, peak/sigma)."""
+    controller, axis, shape, E, duration = args
+    from wholebody.scenario.runner import run_scenario
+    from wholebody.scenario.schema import Scenario
+
+    push = {"start_s": START_S, "axis": axis, "energy_gamma": float(E), "profile": shape}
+    run_s = 1.5
+    if shape != "worst_case":
+        push["duration_s"] = duration
+    else:
+        run_s = 3.6  # the worst case lasts ~3.1 s; its end is the predicted peak
+    sc = Scenario.model_validate({"robot": "talos", "controller": controller, "duration_s": run_s,
+                                  "gait": {"type": "stand"}, "pushes": [push]})
+    s = run_scenario(sc).summary
+    z = s["zmp"][axis]
+    return (controller, axis, shape), float(E), not s["zmp_left_support"], bool(s["fell"]), \
+        z["peak_error_m"] / z["sigma_m"]
+
+
+def lipm_admissible(controller: str, axis: str, shape: str, duration: float) -> float:
+    """E (units of gamma_robust) at which the linear LIPM (7) with this controller reaches sigma."""
+    import numpy as np
+
+    from wholebody.body.model import load_robot_model
+    from wholebody.control.lipm_prediction import lipm_peak_errors
+    from wholebody.control.robust import design_gains
+    from wholebody.disturbances import HalfSineProfile, RectangleProfile, sample_profile
+    from wholebody.lipm import discretize
+    from wholebody.synthesis import worst_case_disturbance
+
+    if controller == "rigid":
+        return float("nan")
+    params = load_robot_model("talos").robot_params()
+    lipm = discretize(params)
+    gamma = design_gains("robust", params).gamma_certified[axis]
+    law = design_gains(controller, params).law
+    i = "xy".index(axis)
+    if shape == "worst_case":
+        w = worst_case_disturbance(design_gains("robust", params).law.gain(axis), lipm, gamma)
+    else:
+        cls = RectangleProfile if shape == "rectangle" else HalfSineProfile
+        w = sample_profile(cls(0.0, duration, (1.0, 0.0, 0.0)), params.dt_s, int(math.ceil(duration / params.dt_s)) + 2)[:, 0]
+        w = w * gamma / np.linalg.norm(w)  # the same sampling as the scenario runner
+    f = np.zeros((len(w), 3))
+    f[:, i] = w
+    peak = lipm_peak_errors(law, lipm, f)[axis]
+    return params.sigma(axis) / peak
+
+
+def main() -> None:
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--controllers", default="robust,hinf1,hinf2,hinf3,hinf4,dcm,rigid")
+    ap.add_argument("--axes", default="x,y")
+    ap.add_argument("--shapes", default="worst_case,rectangle,half_sine")
+    ap.add_argument("--duration", type=float, default=0.1, help="rectangle / half-sine duration [s]")
+    ap.add_argument("--iterations", type=int, default=6)
+    ap.add_argument("--jobs", type=int, default=2)
+    ap.add_argument("--md", help="write the Markdown table here")
+    ap.add_argument("--json", help="write the raw results here")
+    a = ap.parse_args()
+    keys = [(c, ax, sh) for c in a.controllers.split(",") for ax in a.axes.split(",") for sh in a.shapes.split(",")]
+    lo = {k: BRACKETS[k[2]][0] for k in keys}
+    hi = {k: BRACKETS[k[2]][1] for k in keys}
+    log: list = []
+    t0 = time.time()
+    with ProcessPoolExecutor(a.jobs) as pool:
+        # check the bracket ends first, then bisect (geometric midpoints)
+        tasks = [(k[0], k[1], k[2], E, a.duration) for k in keys for E in (lo[k], hi[k])]
+        ends = {}
+        for key, E, inside, fell, peak in pool.map(_inside, tasks):
+            log.append((key, E, inside, fell, peak))
+            ends[(key, E)] = inside
+        open_keys = []
+        for k in keys:
+            if not ends[(k, lo[k])]:
+                hi[k], lo[k] = lo[k], 0.0       # even the smallest leaves: upper bound only
+            elif ends[(k, hi[k])]:
+                lo[k] = hi[k]                    # even the largest stays inside: lower bound only
+                hi[k] = math.inf
+            else:
+                open_keys.append(k)
+        for it in range(a.iterations):
+            tasks = [(k[0], k[1], k[2], math.sqrt(lo[k] * hi[k]), a.duration) for k in open_keys]
+            for key, E, inside, fell, peak in pool.map(_inside, tasks):
+                log.append((key, E, inside, fell, peak))
+                if inside:
+                    lo[key] = E
+                else:
+                    hi[key] = E
+            print(f"iteration {it + 1}/{a.iterations} done ({time.time() - t0:.0f} s)", flush=True)
+    from wholebody.body.model import load_robot_model
+    from wholebody.control.robust import design_gains
+
+    params = load_robot_model("talos").robot_params()
+    rows = []
+    for k in keys:
+        c, ax, sh = k
+        g_rob = design_gains("robust", params).gamma_certified[ax]
+        g_own = design_gains(c, params).gamma_certified[ax] / g_rob if c != "rigid" else float("nan")
+        rows.append({"controller": c, "axis": ax, "shape": sh, "inside_E_lo": lo[k], "outside_E_hi": hi[k],
+                     "lipm_E": lipm_admissible(c, ax, sh, a.duration), "gamma_certified_over_robust": g_own,
+                     "gamma_robust": g_rob})
+    lines = ["| controller | axis | shape | full body: largest E inside [gamma] | first E outside | LIPM: E at sigma | "
+             "own gamma_certified / gamma_robust |", "|---|---|---|---|---|---|---|"]
+    for r in rows:
+        lines.append(f"| {r['controller']} | {r['axis']} | {r['shape']} | {r['inside_E_lo']:.3f} | {r['outside_E_hi']:.3f} "
+                     f"| {r['lipm_E']:.3f} | {r['gamma_certified_over_robust']:.3f} |")
+    text = "\n".join(lines)
+    print(text)
+    print(f"gamma_robust: x = {design_gains('robust', params).gamma_certified['x']:.1f}, "
+          f"y = {design_gains('robust', params).gamma_certified['y']:.1f} (l2 norm of 1 ms force samples, N); "
+          f"shapes of {a.duration} s; wall {time.time() - t0:.0f} s")
+    if a.md:
+        open(a.md, "w").write(text + "\n")
+    if a.json:
+        open(a.json, "w").write(json.dumps({"rows": rows, "runs": [[list(k), E, i, f, p] for k, E, i, f, p in log]}, indent=1))
+
+
+if __name__ == "__main__":
+    main()

@@ -1,0 +1,92 @@
+"""Headless PyBullet tests of the closed loop on Talos (issue 4), short scenarios.
+
+Each test runs the real stack: reference -> tracking law (6) on the measured CoM -> inner ZMP loop
+-> PlaCo IK -> PyBullet, with pushes in units of the robust controller's certified bound gamma.
+The full sweeps (admissible energies per controller/axis/shape, 8-step walk) are in
+scripts/admissible_energy.py and docs/closed_loop.md.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+pytest.importorskip("pybullet")
+pytest.importorskip("placo")
+
+from wholebody.scenario.runner import run_scenario  # noqa: E402
+from wholebody.scenario.schema import Scenario  # noqa: E402
+
+
+def _run(controller: str, duration_s: float, pushes: list, gait: dict | None = None):
+    sc = Scenario.model_validate({"robot": "talos", "controller": controller, "duration_s": duration_s,
+                                  "gait": gait or {"type": "stand"}, "pushes": pushes})
+    return run_scenario(sc)
+
+
+@pytest.fixture(scope="module")
+def worst_case_x_0p9():
+    return _run("robust", 3.6, [{"start_s": 0.3, "axis": "x", "energy_gamma": 0.9, "profile": "worst_case"}])
+
+
+def test_robust_worst_case_0p9_gamma_x_is_held_to_the_bound(worst_case_x_0p9):
+    s = worst_case_x_0p9.summary
+    zx = s["zmp"]["x"]
+    assert not s["fell"]
+    assert not s["zmp_left_support"] and s["min_support_margin_m"] > 0.005
+    # LIPM theory: exactly 0.9 sigma; the full body stays below sigma
+    assert zx["lipm_peak_error_m"] == pytest.approx(0.9 * zx["sigma_m"], rel=1e-3)
+    assert 0.75 * zx["sigma_m"] < zx["peak_error_m"] <= zx["sigma_m"]
+    assert zx["commanded_vs_measured_rms_pushes_m"] <= 1e-3
+
+
+def test_robust_worst_case_0p9_gamma_y_is_held_to_the_bound():
+    s = _run("robust", 3.6, [{"start_s": 0.3, "axis": "y", "energy_gamma": 0.9, "profile": "worst_case"}]).summary
+    zy = s["zmp"]["y"]
+    assert not s["fell"] and not s["zmp_left_support"]
+    assert 0.75 * zy["sigma_m"] < zy["peak_error_m"] <= zy["sigma_m"]
+    assert zy["commanded_vs_measured_rms_pushes_m"] <= 1e-3
+
+
+def test_robust_worst_case_2p5_gamma_reaches_the_edge():
+    # the bound is not vacuous: at 2.5 gamma the ZMP error exceeds sigma and the measured ZMP is
+    # pressed against the clamp of u (support polygon shrunk by 1 cm), i.e. within ~1 cm of the edge
+    r = _run("robust", 3.6, [{"start_s": 0.3, "axis": "x", "energy_gamma": 2.5, "profile": "worst_case"}])
+    s = r.summary
+    assert s["zmp"]["x"]["peak_error_m"] > s["zmp"]["x"]["sigma_m"]
+    assert s["min_support_margin_m"] < 0.011
+    assert s["zmp"]["x"]["lipm_peak_error_m"] == pytest.approx(2.5 * s["zmp"]["x"]["sigma_m"], rel=1e-3)
+
+
+def test_robust_standing_still_is_quiet():
+    r = _run("robust", 1.0, [])
+    z = r.timeseries["zmp_contacts_m"][300:]
+    assert np.all(z.std(axis=0) < 1e-4)
+    assert r.summary["min_support_margin_m"] > 0.09
+
+
+def _rect(controller: str, force_x_n: float):
+    return _run(controller, 1.2, [{"start_s": 0.3, "duration_s": 0.1, "force_n": [force_x_n, 0.0, 0.0],
+                                   "profile": "rectangle"}]).summary
+
+
+def test_short_rectangles_discriminate():
+    # 0.1 s rectangles at the CoM, +x: the rigid posture leaves the support polygon at 100 N,
+    # hinf1 at 150 N; the robust controller keeps the ZMP strictly inside at 200 N (> 3x rigid's
+    # limit, which lies between 60 and 70 N: see docs/closed_loop.md)
+    assert _rect("rigid", 100.0)["zmp_left_support"]
+    assert _rect("hinf1", 150.0)["zmp_left_support"]
+    robust = _rect("robust", 200.0)
+    assert not robust["zmp_left_support"] and not robust["fell"]
+
+
+def test_walk_with_lateral_push_continues():
+    gait = {"type": "walk", "n_steps": 4, "step_length_m": 0.1, "step_duration_s": 0.8, "start_s": 0.5}
+    r = _run("robust", 4.6, [{"start_s": 2.1, "axis": "y", "energy_gamma": 0.7, "profile": "half_sine",
+                              "duration_s": 0.2}], gait)
+    s = r.summary
+    assert not s["fell"]
+    assert not s["zmp_left_support"] and s["min_support_margin_m"] > 0.01
+    # the walk went on: base advanced by the 3 forward steps (0.3 m; the 4th closes the feet)
+    advance = r.timeseries["q_pin"][-1, 0] - r.timeseries["q_pin"][0, 0]
+    assert advance == pytest.approx(0.3, abs=0.03)
