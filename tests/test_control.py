@@ -148,3 +148,25 @@ def test_inner_loop_gains_validated():
         InnerLoopGains(k_z_per_s=-1.0)
     with pytest.raises(ParameterError, match="guard"):
         InnerLoopGains(guard="maybe")
+
+
+def test_capture_guard_stops_yielding_once_the_dcm_leaves_the_guard_region():
+    params = TALOS_LIKE
+    square = SQUARE  # +-0.1 m
+    gains = InnerLoopGains(guard="stiffen", guard_margin_m=0.05, guard_hold_s=0.1)
+    loop = ZmpInnerLoop(gains, params.mass_kg, params.omega0, params.dt_s)
+    loop.reset(np.zeros(2), np.zeros(2))
+    zero = np.zeros(2)
+    # DCM inside the guard region (|xi| < 0.05): yields, f_hat drives the commanded CoM
+    for _ in range(50):
+        out = loop.step(zero, np.array([0.02, 0.0]), zero, zero, square)
+    assert not out.guard_active and loop.f_hat[0] > 0
+    # DCM at 0.06 m (c = 0.03, c_dot = 0.03 omega0): the guard engages and holds for guard_hold_s
+    c, cd = np.array([0.03, 0.0]), np.array([0.03 * params.omega0, 0.0])
+    out = loop.step(zero, np.array([0.02, 0.0]), c, cd, square)
+    assert out.guard_active
+    for _ in range(99):
+        out = loop.step(zero, np.array([0.02, 0.0]), zero, zero, square)
+    assert out.guard_active
+    out = loop.step(zero, np.array([0.02, 0.0]), zero, zero, square)
+    assert not out.guard_active
