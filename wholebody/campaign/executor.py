@@ -37,6 +37,10 @@ from .spec import CampaignSpec
 from .store import ResultStore, grid_column_type
 
 
+COMPACT_EVERY_PARTS = 200
+"""The driver merges the part files after this many appends (reads stay fast on big campaigns)."""
+
+
 @dataclass(frozen=True)
 class CaseOutcome:
     """What a worker sends back for one case (plain data, picklable)."""
@@ -214,6 +218,8 @@ def run_cases(
                 scenario=case.scenario, summary=out.summary, cpu_time_s=out.cpu_time_s))
             counts[out.status] += 1
         store.append(rows)
+        if store.appended_since_compact >= COMPACT_EVERY_PARTS:
+            store.compact()
         if progress is not None:
             progress.update(len(outcomes))
             if counts["error"]:
@@ -278,8 +284,12 @@ def _run_pool(todo: list[Case], workers: int, warm: tuple[tuple[str, ...], tuple
                         outcomes.append(fut.result())
                 if outcomes:
                     record(outcomes)
-        except BaseException:
+        except BaseException:  # Ctrl-C: keep what already came back, then stop the workers
+            salvaged = [f.result() for f in in_flight
+                        if f.done() and not f.cancelled() and f.exception() is None]
             _terminate(pool)
+            if salvaged:
+                record(salvaged)
             raise
         if not broken:
             pool.shutdown(wait=True)

@@ -5,7 +5,8 @@ file ``part-<ns>-<pid>-<seq>.parquet``, written to a hidden temporary name and m
 with an atomic ``os.replace``. A part is therefore either complete or absent: killing the
 campaign (Ctrl-C, SIGKILL, a dead worker) at any instant loses no case whose part was written,
 and the driver writes a part as soon as a case (or a burst of cases finishing together) comes
-back. :meth:`ResultStore.compact` merges the parts into one (write the merged part, then delete
+back (the part survives any kill of the process; it is not fsync'ed, so an OS crash may lose the
+last ones). :meth:`ResultStore.compact` merges the parts into one (write the merged part, then delete
 the merged ones); a crash between the two leaves duplicates, which readers drop (one row per
 ``case_id``, the last finished wins).
 
@@ -114,6 +115,8 @@ class ResultStore:
         self.out_dir = Path(out_dir)
         self.path = self.out_dir / RESULTS_NAME
         self.grid_types = dict(grid_types or {})
+        self._tables: dict[Path, Any] = {}  # part -> table: parts are immutable once in place
+        self.appended_since_compact = 0
         if self.path.exists() and not self.path.is_dir():
             raise ScenarioError("out", f"{self.path} exists and is not a results dataset directory")
 
@@ -155,9 +158,9 @@ class ResultStore:
         final = self.path / name
         tmp = self.path / f".{name}.tmp"
         pq.write_table(table, tmp)
-        with open(tmp, "rb") as fh:
-            os.fsync(fh.fileno())
-        os.replace(tmp, final)
+        os.replace(tmp, final)  # atomic: readers see the whole part or none of it
+        self._tables[final] = table
+        self.appended_since_compact += 1
         return final
 
     def _to_table(self, rows: list[dict[str, Any]]):
@@ -201,7 +204,13 @@ class ResultStore:
         """
         pa, pq = _pa()
         parts = self.parts() if parts is None else parts
-        tables = [pq.read_table(p) for p in parts]
+        wanted = set(parts)
+        self._tables = {p: t for p, t in self._tables.items() if p in wanted}
+        tables = []
+        for p in parts:
+            if p not in self._tables:
+                self._tables[p] = pq.ParquetFile(p).read()
+            tables.append(self._tables[p])
         tables = [t for t in tables if t.num_rows]
         if not tables:
             return pa.table({"case_id": pa.array([], pa.string()), "status": pa.array([], pa.string())})
@@ -232,6 +241,9 @@ class ResultStore:
         os.replace(tmp, final)
         for p in parts:
             p.unlink(missing_ok=True)
+            self._tables.pop(p, None)
+        self._tables[final] = table
+        self.appended_since_compact = 0
         return final
 
 
