@@ -52,6 +52,35 @@ def test_library_covers_the_issue():
     assert load_scenario(DEFAULT).robot == "talos" and load_scenario(DEFAULT).gait.type == "stand"
 
 
+def test_worst_case_pushes_fit_in_their_runs():
+    """The worst case (16) puts its energy at its end (the predicted peak): a run that ends
+    before the push does would apply a fraction of the stated energy."""
+    import numpy as np
+
+    from wholebody.lipm import discretize
+    from wholebody.params import load_robot_params
+    from wholebody.synthesis import synthesize_robust, worst_case_disturbance
+
+    checked = 0
+    for path in [*LIBRARY, DEFAULT]:
+        scenario = load_scenario(path)
+        for push in scenario.pushes:
+            if push.profile != "worst_case":
+                continue
+            if scenario.robot == "talos":
+                from wholebody.body import load_robot_model
+
+                params = load_robot_model("talos").robot_params()
+            else:
+                params = load_robot_params(scenario.robot)
+            r = synthesize_robust(params, push.axis)
+            w = np.asarray(worst_case_disturbance(r.K, discretize(params), 1.0))
+            end_s = push.start_s + w.size * params.dt_s
+            assert end_s <= scenario.duration_s - 0.2, f"{path.name}: worst case ends at {end_s:.3f} s"
+            checked += 1
+    assert checked >= 5
+
+
 def shortened(scenario, duration_s: float = 0.6):
     """The same scenario cut to ``duration_s`` (pushes moved to 0.3 s, walks to 1 step)."""
     data = scenario_to_dict(scenario)
