@@ -185,3 +185,14 @@ def test_progress_bar_on_a_terminal_quiet_under_json(tmp_path):
     assert "%|" not in text
     obj = json.loads(text[text.index("{"):text.rindex("}") + 1])
     assert obj["duration_s"] == 2.05 and obj["fell"] is False
+
+
+def test_wholebody_run_without_argument_uses_the_embedded_default():
+    import argparse
+
+    from wholebody.cli import run as run_cli
+
+    scenario, source = run_cli._load(argparse.Namespace(scenario=None))
+    assert Path(source) == DEFAULT and scenario == load_scenario(DEFAULT)
+    assert scenario.controller == "robust" and scenario.pushes[0].axis == "y"
+    assert 0.8 <= scenario.pushes[0].energy_gamma < 1.0  # a lateral push near the bound
