@@ -125,7 +125,7 @@ def test_standing_zmp_inside_support_with_both_feet(standing):
     s = standing.summary
     assert not s["zmp_left_support"] and s["min_support_margin_m"] > 0.09
     assert standing.timeseries["contact_left"].all() and standing.timeseries["contact_right"].all()
-    assert not s["foot_lifted"]
+    assert not s["foot_lifted"] and s["upright_at_end"] and s["final_trunk_tilt_rad"] < 1e-3
 
 
 SMALL_PUSH = """
@@ -179,7 +179,7 @@ pushes:
     s = r.summary
     assert r.fell and s["fell"] and s["fall_reason"] in ("trunk_tilt", "base_height")
     assert 0.2 < s["fall_time_s"] < 3.0
-    assert s["zmp_left_support"]
+    assert s["zmp_left_support"] and not s["upright_at_end"]
     # the run stops 0.5 s after the fall; the series are truncated there
     assert s["simulated_s"] == pytest.approx(s["fall_time_s"] + 0.5, abs=1.5e-3)
     assert len(r.timeseries["time_s"]) == round(s["simulated_s"] * 1000)

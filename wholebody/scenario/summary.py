@@ -17,6 +17,10 @@ Fields (issue 3, kept by later stages):
   load... i.e. wherever both are defined) and ``zmp_methods_rms_diff_pushes_m`` (push windows
   plus 0.5 s), ``zmp_methods_max_diff_m``;
 - ``base_drift_m``, ``max_foot_tilt_rad``, ``foot_lifted``, ``max_trunk_tilt_rad``;
+- ``final_trunk_tilt_rad`` and ``upright_at_end`` (no fall and final trunk tilt below
+  :data:`UPRIGHT_TILT_RAD`): a rigid Talos pushed near its limit can linger tipped for seconds
+  before falling (a 402 N CoM push in x fell at 3.1 s), so a short run without a fall is not
+  proof of survival;
 - ``realtime_factor`` = simulated time / wall time of the loop (the only field that differs
   between two identical runs).
 """
@@ -32,6 +36,7 @@ from ..disturbances import energy_l2, impulse_ns
 from ..sim.support import EDGE_TOLERANCE_M, LIFT_THRESHOLD_M, TILT_THRESHOLD_RAD
 
 PUSH_WINDOW_TAIL_S = 0.5
+UPRIGHT_TILT_RAD = 0.05
 NONDETERMINISTIC_FIELDS = ("realtime_factor",)
 
 
@@ -133,6 +138,8 @@ def build_summary(*, scenario: Any, params: Any, timeseries: dict, pushes: list,
         "max_foot_tilt_rad": _f(tilt.max()) if tilt.size else None,
         "foot_lifted": bool(tilt.size and (tilt.max() > TILT_THRESHOLD_RAD or lift.max() > LIFT_THRESHOLD_M)),
         "max_trunk_tilt_rad": _f(fall.max_trunk_tilt_rad),
+        "final_trunk_tilt_rad": _f(ts["trunk_tilt_rad"][-1]) if n else None,
+        "upright_at_end": bool(n and not fall.fell and ts["trunk_tilt_rad"][-1] < UPRIGHT_TILT_RAD),
         "realtime_factor": simulated / wall_s if wall_s > 0 else None,
     }
 
