@@ -61,6 +61,9 @@ def test_sections_and_images(report):
     row = next(line for line in text.splitlines() if line.startswith("| paper_lipm_reproduction | paper |"))
     cells = [c.strip() for c in row.strip("|").split("|")]
     assert cells[6] == "1.000" and cells[7] == "1.000"
+    verdicts = [line for line in text.splitlines() if line.startswith("- `paper_lipm_reproduction`")]
+    assert len(verdicts) == 2 and all(v.endswith("**bound holds**") for v in verdicts)
+    assert text.index("## Verdict") < text.index("## 1. Synthesis")
 
 
 def test_comparison_rows_match_the_runs(report):
