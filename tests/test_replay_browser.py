@@ -54,6 +54,7 @@ function wbReport() {
     out.actions = acts.length;
     out.keyframes = acts.map(function (a) { return a.getClip().tracks.map(function (t) { return t.times.length; }); });
     out.duration = viewer.animator.duration;
+    var cap = document.getElementById('wholebody-caption'); out.caption = cap ? cap.textContent : null;
     var meshes = 0; viewer.scene.traverse(function (o) { if (o.isMesh) meshes++; }); out.meshes = meshes;
     out.states = WB_TIMES.map(wbState);
     if (WB_SCREENSHOT_T !== null) { viewer.animator.seek(WB_SCREENSHOT_T); }
@@ -124,6 +125,7 @@ def test_scene_loads_with_expected_frames_in_chromium(replay):
     out = json.loads(match.group(1).replace("&quot;", '"').replace("&amp;", "&"))
     assert "error" not in out, out.get("error")
     assert out["webgl"] is True
+    assert out["caption"].startswith("talos, controller synthetic") and "no fall; peak ZMP error x:" in out["caption"]
     # one animation action per animated node, every track with exactly one key per frame
     assert out["actions"] == len(info.animated_paths) >= 52 + 3 + 8 + 1
     assert {n for tracks in out["keyframes"] for n in tracks} == {n_frames}

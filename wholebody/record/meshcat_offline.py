@@ -80,8 +80,9 @@ class OfflineWindow:
                 out.append(node.animation)
         return out
 
-    def static_html(self, title: str = "MeshCat") -> str:
-        """Self-contained HTML (no network access needed) of the current scene."""
+    def static_html(self, title: str = "MeshCat", caption_html: str = "") -> str:
+        """Self-contained HTML (no network access needed) of the current scene; ``caption_html``
+        is shown in a small box at the bottom left (trusted text, already escaped)."""
         from meshcat.servers.zmqserver import VIEWER_ROOT, create_command
 
         with open(os.path.join(VIEWER_ROOT, "main.min.js")) as stream:
@@ -92,6 +93,7 @@ class OfflineWindow:
 <head><meta charset="utf-8"><title>{title}</title></head>
 <body>
 <div id="meshcat-pane"></div>
+{'<div id="wholebody-caption">' + caption_html + '</div>' if caption_html else ''}
 <script>
 {mainminjs}
 </script>
@@ -102,6 +104,8 @@ var viewer = new MeshCat.Viewer(document.getElementById("meshcat-pane"));
 <style>
 body {{ margin: 0; }}
 #meshcat-pane {{ width: 100vw; height: 100vh; overflow: hidden; }}
+#wholebody-caption {{ position: absolute; left: 8px; bottom: 8px; padding: 6px 9px; font: 12px sans-serif;
+  color: #fff; background: rgba(0, 0, 0, 0.55); border-radius: 4px; pointer-events: none; }}
 </style>
 <script id="embedded-json"></script>
 </body>

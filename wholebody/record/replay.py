@@ -229,17 +229,22 @@ def build_scene(vis: Any, timeseries: dict[str, np.ndarray], metadata: dict[str,
 
 
 def _load(run: Any) -> tuple[dict[str, np.ndarray], dict[str, Any]]:
+    ts, meta, _ = _load_with_summary(run)
+    return ts, meta
+
+
+def _load_with_summary(run: Any) -> tuple[dict[str, np.ndarray], dict[str, Any], dict[str, Any]]:
     if isinstance(run, (str, os.PathLike)):
         from .run_dir import read_run
 
         run = read_run(run)
-    return run.timeseries, dict(run.metadata)
+    return run.timeseries, dict(run.metadata), dict(getattr(run, "summary", {}) or {})
 
 
 def write_html(run: Any, html_path: str | Path, *, fps: float = DEFAULT_FPS) -> SceneInfo:
     """Write the self-contained static HTML animation of ``run`` (a run directory, a
     :class:`~wholebody.record.RecordedRun` or a ``RunResult``) to ``html_path``."""
-    ts, meta = _load(run)
+    ts, meta, summary = _load_with_summary(run)
     vis = offline_visualizer()
     info, anim = build_scene(vis, ts, meta, fps=fps)
     vis.set_animation(anim, play=True, repetitions=LOOP_FOREVER)
@@ -247,8 +252,27 @@ def write_html(run: Any, html_path: str | Path, *, fps: float = DEFAULT_FPS) -> 
     if path.parent and not path.parent.exists():
         path.parent.mkdir(parents=True, exist_ok=True)
     title = f"wholebody replay: {meta.get('robot', '')} {meta.get('controller', '')}".strip()
-    path.write_text(vis.window.static_html(title=title))
+    path.write_text(vis.window.static_html(title=title, caption_html=caption_html(meta, summary)))
     return info
+
+
+def caption_html(metadata: dict[str, Any], summary: dict[str, Any] | None) -> str:
+    """The legend and the run's verdict shown over the static replay."""
+    import html
+
+    s = summary or {}
+    parts = [html.escape(f"{metadata.get('robot', '?')}, controller {metadata.get('controller', s.get('controller', '?'))}")]
+    if s:
+        fell = "fell at %.3f s" % s["fall_time_s"] if s.get("fell") and s.get("fall_time_s") is not None else (
+            "fell" if s.get("fell") else "no fall")
+        zmp = s.get("zmp") or {}
+        peaks = ", ".join(f"{a}: {zmp[a]['peak_error_m'] / zmp[a]['sigma_m']:.3f} sigma" for a in ("x", "y")
+                          if a in zmp and zmp[a].get("peak_error_m") is not None and zmp[a].get("sigma_m"))
+        parts.append(html.escape(f"{fell}; peak ZMP error {peaks}" if peaks else fell))
+    legend = [("#dd2222", "measured ZMP"), ("#22aa22", "reference ZMP"), ("#2255dd", "measured CoM"),
+              ("#ffaa00", "support polygon"), ("#cc00cc", f"push ({ARROW_M_PER_N * 1000:g} mm/N)")]
+    parts.append(" ".join(f'<span style="color:{c}">&#9679;</span> {html.escape(t)}' for c, t in legend))
+    return "<br>".join(parts)
 
 
 # ------------------------------------------------------------------ live viewer
