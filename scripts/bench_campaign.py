@@ -11,7 +11,7 @@
    * IK setup: constructing the PlaCo :class:`wholebody.body.ik.WholeBodyIK`,
    * per case: wall time of a case vs its physics-only estimate ``duration_s / realtime_factor``.
 
-Usage:  python scripts/bench_campaign.py [--robot talos|paper] [--cases 8] [--duration 1.0] [--repeat 3]
+Usage:  python scripts/bench_campaign.py [--robot talos|paper] [--controller robust] [--cases 8] [--duration 1.0]
 """
 
 from __future__ import annotations
@@ -31,11 +31,11 @@ from wholebody.campaign.executor import run_cases, store_for
 from wholebody.campaign.spec import parse_campaign
 
 
-def campaign(robot: str, n_cases: int, duration_s: float) -> dict:
+def campaign(robot: str, n_cases: int, duration_s: float, controller: str = "robust") -> dict:
     magnitudes = [round(20.0 + 10.0 * k, 1) for k in range(n_cases)]
     return {
         "name": f"bench_{robot}",
-        "base": {"robot": robot, "controller": "rigid", "duration_s": duration_s, "gait": {"type": "stand"},
+        "base": {"robot": robot, "controller": controller, "duration_s": duration_s, "gait": {"type": "stand"},
                  "pushes": [{"start_s": min(0.3, duration_s / 2), "duration_s": 0.1, "profile": "rectangle",
                              "force_n": [0.0, 0.0, 0.0]}]},
         "grid": {"pushes.0.magnitude_n": magnitudes, "pushes.0.direction_deg": [0.0]},
@@ -92,10 +92,12 @@ def main() -> int:
     parser.add_argument("--cases", type=int, default=8)
     parser.add_argument("--duration", type=float, default=1.0, help="scenario duration [s]")
     parser.add_argument("--repeat", type=int, default=3, help="repeats of the process-start measurement")
+    parser.add_argument("--controller", default="robust")
     args = parser.parse_args()
 
-    spec = campaign(args.robot, args.cases, args.duration)
-    print(f"campaign: {args.cases} cases, robot {args.robot}, rigid, stand, {args.duration} s, 0.1 s rectangle push")
+    spec = campaign(args.robot, args.cases, args.duration, args.controller)
+    print(f"campaign: {args.cases} cases, robot {args.robot}, {args.controller}, stand, {args.duration} s, "
+          f"0.1 s rectangle push; load average before: {os.getloadavg()[0]:.1f} on {os.cpu_count()} CPUs")
     results = {}
     for workers in (1, 2):
         wall, per_case, rows = throughput(spec, workers)

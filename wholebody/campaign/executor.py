@@ -37,6 +37,9 @@ from .spec import CampaignSpec
 from .store import ResultStore, grid_column_type
 
 
+WARM_RUN_DURATION_S = 0.002
+"""Length of the throw-away run per (robot, controller) in a worker's warm-up [s]."""
+
 COMPACT_EVERY_PARTS = 200
 """The driver merges the part files after this many appends (reads stay fast on big campaigns)."""
 
@@ -88,7 +91,9 @@ _WARM: dict[str, float] = {}
 def warm_up(robots: Iterable[str] = (), controllers: Iterable[str] = ()) -> dict[str, float]:
     """Load once per process what every case needs: the runner module, the robot models
     (:func:`wholebody.body.load_robot_model` caches per process) and, for ``robot: paper``,
-    the controllers' synthesized gains (:func:`wholebody.scenario.lipm_runner.preload`).
+    the controllers' synthesized gains (:func:`wholebody.scenario.lipm_runner.preload`); for a
+    full-body robot, one 2 ms run per controller fills whatever else the runner and the
+    controllers cache per process (syntheses, imports).
 
     Returns the seconds each step took (0 when already loaded in this process).
     """
@@ -99,20 +104,32 @@ def warm_up(robots: Iterable[str] = (), controllers: Iterable[str] = ()) -> dict
     timings["import_runner_s"] = time.perf_counter() - t0
     for robot in robots:
         key = f"load_model_{robot}_s"
-        if key in _WARM:
-            timings[key] = 0.0
-            continue
         t0 = time.perf_counter()
         if robot == "paper":
             from ..scenario.lipm_runner import preload
 
-            preload(tuple(controllers))
-        else:
+            preload(tuple(controllers))  # cached per process: repeated calls are free
+        elif key not in _WARM:
             from ..body import load_robot_model
 
             model = load_robot_model(robot)
             getattr(model, "half_sitting", None)  # cached: the PlaCo IK solve of the initial posture
-        timings[key] = _WARM[key] = time.perf_counter() - t0
+        timings[key] = time.perf_counter() - t0
+        _WARM.setdefault(key, timings[key])
+        if robot == "paper":
+            continue
+        for controller in controllers:  # a 2-step run fills every per-process cache it touches
+            key = f"warm_run_{robot}_{controller}_s"
+            if key in _WARM:
+                timings[key] = 0.0
+                continue
+            t0 = time.perf_counter()
+            try:
+                runner.run_scenario(validate_scenario({"robot": robot, "controller": controller,
+                                                       "duration_s": WARM_RUN_DURATION_S}))
+            except Exception:  # a real case will report it
+                pass
+            timings[key] = _WARM[key] = time.perf_counter() - t0
     return timings
 
 
