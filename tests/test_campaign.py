@@ -434,3 +434,22 @@ def test_shipped_campaigns_expand_into_valid_scenarios(path):
     cases = expand(spec)
     assert len(cases) == spec.n_cases  # no accidental duplicates
     assert len({c.case_id for c in cases}) == len(cases)
+
+
+def test_energy_campaign_summary_against_theorem_1(tmp_path):
+    """Worst-case pushes (16) on the LIPM: 0.5 gamma keeps the ZMP inside, 1.1 gamma does not
+    (the peak is E/gamma sigma), so the admissible energy per axis is 0.5 gamma exactly."""
+    base = {"robot": "paper", "controller": "robust", "duration_s": 5.0,
+            "pushes": [{"start_s": 0.5, "axis": "x", "energy_gamma": 0.5, "profile": "worst_case"}]}
+    spec = parse_campaign({"base": base, "grid": {"pushes.0.axis": ["x", "y"], "pushes.0.energy_gamma": [0.5, 1.1]}})
+    run_cases(expand(spec), store_for(spec, tmp_path), workers=1)
+    rows = ResultStore(tmp_path).read().to_pylist()
+    for row in rows:
+        axis = row["grid.pushes.0.axis"]
+        ratio = row[f"zmp.{axis}.peak_error_m"] / row[f"zmp.{axis}.sigma_m"]
+        assert ratio == pytest.approx(row["grid.pushes.0.energy_gamma"], rel=1e-6)
+        assert row["zmp_left_support"] is (row["grid.pushes.0.energy_gamma"] > 1.0)
+    written = write_summaries(tmp_path)
+    assert tmp_path / "admissible_vs_gamma.png" in written
+    md = (tmp_path / "summary.md").read_text()
+    assert "| robust | x | 0.5 |" in md and "| robust | y | 0.5 |" in md
