@@ -22,7 +22,7 @@ import math
 import time
 from concurrent.futures import ProcessPoolExecutor
 
-BRACKETS = {"worst_case": (0.3, 3.0), "rectangle": (0.05, 4.0), "half_sine": (0.05, 5.0)}
+BRACKETS = {"worst_case": (0.5, 2.0), "rectangle": (0.25, 4.0), "half_sine": (0.25, 4.0)}
 START_S = 0.3
 
 
@@ -83,13 +83,18 @@ def main() -> None:
     ap.add_argument("--shapes", default="worst_case,rectangle,half_sine")
     ap.add_argument("--duration", type=float, default=0.1, help="rectangle / half-sine duration [s]")
     ap.add_argument("--iterations", type=int, default=6)
+    ap.add_argument("--bracket", help="lo,hi initial bracket of E for every shape (default per shape)")
     ap.add_argument("--jobs", type=int, default=2)
     ap.add_argument("--md", help="write the Markdown table here")
     ap.add_argument("--json", help="write the raw results here")
     a = ap.parse_args()
     keys = [(c, ax, sh) for c in a.controllers.split(",") for ax in a.axes.split(",") for sh in a.shapes.split(",")]
-    lo = {k: BRACKETS[k[2]][0] for k in keys}
-    hi = {k: BRACKETS[k[2]][1] for k in keys}
+    brackets = dict(BRACKETS)
+    if a.bracket:
+        b = tuple(float(v) for v in a.bracket.split(","))
+        brackets = {name: b for name in BRACKETS}
+    lo = {k: brackets[k[2]][0] for k in keys}
+    hi = {k: brackets[k[2]][1] for k in keys}
     log: list = []
     t0 = time.time()
     with ProcessPoolExecutor(a.jobs) as pool:
@@ -98,6 +103,8 @@ def main() -> None:
         ends = {}
         for key, E, inside, fell, peak in pool.map(_inside, tasks):
             log.append((key, E, inside, fell, peak))
+            print("run", *key, f"E={E:.4f}", "inside" if inside else "outside", "fell" if fell else "",
+                  f"peak/sigma={peak:.3f}", flush=True)
             ends[(key, E)] = inside
         open_keys = []
         for k in keys:
@@ -112,6 +119,8 @@ def main() -> None:
             tasks = [(k[0], k[1], k[2], math.sqrt(lo[k] * hi[k]), a.duration) for k in open_keys]
             for key, E, inside, fell, peak in pool.map(_inside, tasks):
                 log.append((key, E, inside, fell, peak))
+                print("run", *key, f"E={E:.4f}", "inside" if inside else "outside", "fell" if fell else "",
+                      f"peak/sigma={peak:.3f}", flush=True)
                 if inside:
                     lo[key] = E
                 else:

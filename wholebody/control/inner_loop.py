@@ -50,6 +50,7 @@ class InnerLoopGains:
     k_z_per_s: float = 2.0
     support_margin_m: float = 0.01
     guard: str = "none"
+    guard_trigger: str = "dcm"
     guard_margin_m: float = 0.05
     guard_return_rate_per_s: float = 2.0
     guard_hold_s: float = 0.3
@@ -170,8 +171,13 @@ class ZmpInnerLoop:
         # to stop the CoM if the force ended now; once it leaves the support polygon shrunk by
         # guard_margin_m, yielding (spending capture margin) stops for guard_hold_s
         xi = np.asarray(com_meas_m, dtype=float)[:2] + np.asarray(com_vel_meas_mps, dtype=float)[:2] / self.omega0
-        if self.gains.guard != "none" and polygon.signed_margin(xi, self.guard_region(support_polygon_m)) < 0.0:
-            self._guard_until_s = self._time_s + self.gains.guard_hold_s
+        if self.gains.guard != "none":
+            if self.gains.guard_trigger == "saturation":
+                trigger = saturated
+            else:
+                trigger = polygon.signed_margin(xi, self.guard_region(support_polygon_m)) < 0.0
+            if trigger:
+                self._guard_until_s = self._time_s + self.gains.guard_hold_s
         guard = self._time_s <= self._guard_until_s
         if guard and self.gains.guard == "stiffen":
             # the LIPM without the force: u is realised only where the push is absent, the rest
