@@ -32,7 +32,7 @@ from wholebody.campaign.spec import parse_campaign
 
 
 def campaign(robot: str, n_cases: int, duration_s: float, controller: str = "robust") -> dict:
-    magnitudes = [round(20.0 + 10.0 * k, 1) for k in range(n_cases)]
+    magnitudes = [round(20.0 + 0.5 * k, 2) for k in range(n_cases)]
     return {
         "name": f"bench_{robot}",
         "base": {"robot": robot, "controller": controller, "duration_s": duration_s, "gait": {"type": "stand"},
@@ -105,7 +105,8 @@ def main() -> int:
         cpu = [r["cpu_time_s"] for r in rows if r.get("cpu_time_s") is not None]
         print(f"  workers={workers}: {wall:7.2f} s wall  {60.0 * args.cases / wall:8.1f} cases/min  "
               f"median case {statistics.median(per_case):.3f} s wall, {statistics.median(cpu):.3f} s CPU  "
-              f"(load average {os.getloadavg()[0]:.1f} on {os.cpu_count()} CPUs)")
+              f"(load average {os.getloadavg()[0]:.1f} on {os.cpu_count()} CPUs); cores obtained "
+              f"sum(CPU)/wall = {sum(cpu) / wall:.2f}")
     ratio = results[1][0] / results[2][0]
     print(f"  throughput ratio 2 workers / 1 worker: {ratio:.2f}  (target >= 1.8; CPU-bound cases cannot scale "
           f"past the idle cores: other load on the machine shows as case wall time >> CPU time)")

@@ -3,7 +3,7 @@
 * Local (default): :class:`concurrent.futures.ProcessPoolExecutor` with N workers. Each worker
   process runs :func:`warm_up` once in its initializer (imports the runner, loads the robot
   models the campaign uses -- :func:`wholebody.body.load_robot_model` is a per-process cache) and
-  ignores SIGINT, so Ctrl-C reaches only the driver. At most ``2 N`` cases are in flight.
+  ignores SIGINT, so Ctrl-C reaches only the driver. At most ``4 N`` cases are in flight.
 * Dask (``scheduler="tcp://host:port"``): a :class:`dask.distributed.Client` on an existing
   cluster; a worker plugin runs the same :func:`warm_up` on every worker; Dask's own scheduler
   places the cases and re-runs a case whose worker died (a case that kills its worker repeatedly
@@ -268,7 +268,7 @@ def _run_pool(todo: list[Case], workers: int, warm: tuple[tuple[str, ...], tuple
     culprit and is stored as an error row, the others run normally."""
     queue = list(reversed(todo))  # pop() from the end keeps campaign order
     suspects: list[Case] = []
-    window = 2 * workers
+    window = 4 * workers  # enough queued work that workers never wait for the driver
     while queue or suspects:
         pool = ProcessPoolExecutor(max_workers=workers, initializer=_pool_initializer, initargs=warm)
         in_flight: dict[Any, Case] = {}

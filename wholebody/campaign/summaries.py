@@ -263,11 +263,14 @@ def _plot_survival(plt, ctrl: str, by_dir: dict[float, dict[str, Admissible]], p
                                ("survived", "tab:orange", "survived (no fall)")):
         theta = [math.radians(d) for d in dirs]
         radius = [by_dir[d][crit].energy for d in dirs]
-        if len(dirs) > 2:
-            ax.plot(theta + theta[:1], radius + radius[:1], color=color, label=label)
+        if len(dirs) > 1:
+            gaps = [b - a for a, b in zip(dirs, dirs[1:])]
+            closed = len(dirs) > 2 and 360.0 - dirs[-1] + dirs[0] <= max(gaps) + 1e-9  # full circle
+            ax.plot(theta + theta[:1] if closed else theta, radius + radius[:1] if closed else radius,
+                    color=color, label=label)
         bounded = [by_dir[d][crit].bounded for d in dirs]
         ax.scatter([t for t, b in zip(theta, bounded) if b], [r for r, b in zip(radius, bounded) if b],
-                   color=color, zorder=3, label=None if len(dirs) > 2 else label)
+                   color=color, zorder=3, label=None if len(dirs) > 1 else label)
         ax.scatter([t for t, b in zip(theta, bounded) if not b], [r for r, b in zip(radius, bounded) if not b],
                    facecolors="none", edgecolors=color, zorder=3)
     ax.set_title(f"{ctrl}: admissible push energy_l2 per direction\n(hollow: lower bound, nothing failed)",
