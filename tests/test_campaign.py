@@ -10,6 +10,7 @@ from __future__ import annotations
 import json
 import math
 import os
+import re
 import signal
 import subprocess
 import sys
@@ -242,6 +243,7 @@ def test_sweep_writes_one_row_per_case_with_the_run_summary(pool_results):
     out, report, stderr = pool_results
     assert report == {**report, "total": 18, "ok": 18, "errors": 0, "not_run": 0, "skipped": 0}
     assert "18/18" in stderr  # the progress bar reached done/total
+    assert re.search(r"\d+/18 \[\d\d:\d\d<\d\d:\d\d", stderr)  # elapsed<ETA
     table = ResultStore(out).read()
     assert table.num_rows == 18
     rows = table.to_pylist()
