@@ -40,6 +40,9 @@ from .store import ResultStore, grid_column_type
 WARM_RUN_DURATION_S = 0.002
 """Length of the throw-away run per (robot, controller) in a worker's warm-up [s]."""
 
+SCHEDULER_CONNECT_TIMEOUT_S = 10.0
+"""How long ``--scheduler ADDRESS`` waits for the scheduler before a one-line error [s]."""
+
 COMPACT_EVERY_PARTS = 200
 """The driver merges the part files after this many appends (reads stay fast on big campaigns)."""
 
@@ -341,7 +344,14 @@ def _run_dask(todo: list[Case], scheduler: Any, warm: tuple[tuple[str, ...], tup
     import uuid
 
     own = not isinstance(scheduler, Client)
-    client = Client(scheduler) if own else scheduler
+    if own:
+        try:
+            client = Client(scheduler, timeout=SCHEDULER_CONNECT_TIMEOUT_S)
+        except (OSError, TimeoutError, ValueError) as exc:
+            raise ParameterError("scheduler", f"cannot connect to the Dask scheduler {scheduler!r}: "
+                                              f"{str(exc).splitlines()[0] if str(exc) else type(exc).__name__}") from None
+    else:
+        client = scheduler
     futures: list[Any] = []
     try:
         client.register_plugin(_warm_up_plugin(*warm), name="wholebody-warm-up")
