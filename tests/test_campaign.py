@@ -455,3 +455,13 @@ def test_energy_campaign_summary_against_theorem_1(tmp_path):
     assert tmp_path / "admissible_vs_gamma.png" in written
     md = (tmp_path / "summary.md").read_text()
     assert "| robust | x | 0.5 |" in md and "| robust | y | 0.5 |" in md
+
+
+def test_direction_helper_in_the_base_push():
+    base = {**paper_base(), "pushes": [{"start_s": 0.5, "duration_s": 0.1, "direction_deg": 90.0, "magnitude_n": 50.0}]}
+    cases = expand(parse_campaign({"base": base, "grid": {"pushes.0.magnitude_n": [10.0, 20.0]}}))
+    assert [c.scenario["pushes"][0]["force_n"] for c in cases] == [[0.0, 10.0, 0.0], [0.0, 20.0, 0.0]]
+    bad = {**paper_base(), "pushes": [{"start_s": 0.5, "duration_s": 0.1, "direction_deg": "north"}]}
+    with pytest.raises(ScenarioError) as info:
+        parse_campaign({"base": bad})
+    assert info.value.field == "base.pushes.0.direction_deg"

@@ -190,10 +190,14 @@ def _parse_base(base: Any, source: Path | None) -> dict[str, Any]:
             raise ScenarioError("base", f"scenario {path} is not valid YAML") from None
     if not isinstance(base, dict):
         raise ScenarioError("base", f"must be a scenario mapping, got {type(base).__name__}")
-    from .case import validate_scenario  # late: the scenario schema is a later stage's module
+    import copy
+
+    from .case import apply_direction_helper, validate_scenario  # late: the schema is a later stage
 
     try:
-        validate_scenario(base)
+        probe = copy.deepcopy(base)
+        apply_direction_helper(probe)  # the base may use direction_deg / magnitude_n too
+        validate_scenario(probe)
     except ScenarioError as exc:
         raise ScenarioError(f"base.{exc.field}", exc.message) from None
     return base
