@@ -196,3 +196,23 @@ def test_wholebody_run_without_argument_uses_the_embedded_default():
     assert Path(source) == DEFAULT and scenario == load_scenario(DEFAULT)
     assert scenario.controller == "robust" and scenario.pushes[0].axis == "y"
     assert 0.8 <= scenario.pushes[0].energy_gamma < 1.0  # a lateral push near the bound
+
+
+@pytest.mark.physics
+def test_readme_shows_the_main_job_output(capsys):
+    """The README's expected output of `wholebody run` is what the embedded default prints
+    (every line but the machine-dependent real-time factor)."""
+    from wholebody.cli import main
+
+    readme = (ROOT / "README.md").read_text()
+    block = readme.split("Expected output", 1)[1].split("```", 2)[1].strip("\n").splitlines()
+    assert main(["run"]) == 0
+    printed = [line for line in capsys.readouterr().out.splitlines() if not line.startswith("pybullet build")]
+    assert len(printed) == len(block)
+    for want, got in zip(block, printed):
+        if "real-time factor" in want:
+            assert "real-time factor" in got
+        elif want.startswith("scenario "):
+            assert got.endswith("wholebody/scenario/defaults/default.yaml")
+        else:
+            assert got == want
