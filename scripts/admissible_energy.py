@@ -37,7 +37,7 @@ def _inside(args: tuple) -> tuple:
     if shape != "worst_case":
         push["duration_s"] = duration
     else:
-        run_s = 3.6  # the worst case lasts ~3.1 s; its end is the predicted peak
+        run_s = START_S + 3.2 + 1.5  # the worst case lasts ~3.1 s (its end is the predicted peak), then 1.5 s
     sc = Scenario.model_validate({"robot": "talos", "controller": controller, "duration_s": run_s,
                                   "gait": {"type": "stand"}, "pushes": [push]})
     s = run_scenario(sc).summary

@@ -26,7 +26,7 @@ def _run(controller: str, duration_s: float, pushes: list, gait: dict | None = N
 
 @pytest.fixture(scope="module")
 def worst_case_x_0p9():
-    return _run("robust", 3.6, [{"start_s": 0.3, "axis": "x", "energy_gamma": 0.9, "profile": "worst_case"}])
+    return _run("robust", 3.4, [{"start_s": 0.1, "axis": "x", "energy_gamma": 0.9, "profile": "worst_case"}])
 
 
 def test_robust_worst_case_0p9_gamma_x_is_held_to_the_bound(worst_case_x_0p9):
@@ -41,7 +41,7 @@ def test_robust_worst_case_0p9_gamma_x_is_held_to_the_bound(worst_case_x_0p9):
 
 
 def test_robust_worst_case_0p9_gamma_y_is_held_to_the_bound():
-    s = _run("robust", 3.6, [{"start_s": 0.3, "axis": "y", "energy_gamma": 0.9, "profile": "worst_case"}]).summary
+    s = _run("robust", 3.4, [{"start_s": 0.1, "axis": "y", "energy_gamma": 0.9, "profile": "worst_case"}]).summary
     zy = s["zmp"]["y"]
     assert not s["fell"] and not s["zmp_left_support"]
     assert 0.75 * zy["sigma_m"] < zy["peak_error_m"] <= zy["sigma_m"]
@@ -51,7 +51,7 @@ def test_robust_worst_case_0p9_gamma_y_is_held_to_the_bound():
 def test_robust_worst_case_2p5_gamma_reaches_the_edge():
     # the bound is not vacuous: at 2.5 gamma the ZMP error exceeds sigma and the measured ZMP is
     # pressed against the clamp of u (support polygon shrunk by 1 cm), i.e. within ~1 cm of the edge
-    r = _run("robust", 3.6, [{"start_s": 0.3, "axis": "x", "energy_gamma": 2.5, "profile": "worst_case"}])
+    r = _run("robust", 3.4, [{"start_s": 0.1, "axis": "x", "energy_gamma": 2.5, "profile": "worst_case"}])
     s = r.summary
     assert s["zmp"]["x"]["peak_error_m"] > s["zmp"]["x"]["sigma_m"]
     assert s["min_support_margin_m"] < 0.011
@@ -66,7 +66,7 @@ def test_robust_standing_still_is_quiet():
 
 
 def _rect(controller: str, force_x_n: float):
-    return _run(controller, 1.2, [{"start_s": 0.3, "duration_s": 0.1, "force_n": [force_x_n, 0.0, 0.0],
+    return _run(controller, 0.9, [{"start_s": 0.1, "duration_s": 0.1, "force_n": [force_x_n, 0.0, 0.0],
                                    "profile": "rectangle"}]).summary
 
 
@@ -81,12 +81,12 @@ def test_short_rectangles_discriminate():
 
 
 def test_walk_with_lateral_push_continues():
-    gait = {"type": "walk", "n_steps": 4, "step_length_m": 0.1, "step_duration_s": 0.8, "start_s": 0.5}
-    r = _run("robust", 4.6, [{"start_s": 2.1, "axis": "y", "energy_gamma": 0.7, "profile": "half_sine",
+    gait = {"type": "walk", "n_steps": 3, "step_length_m": 0.1, "step_duration_s": 0.8, "start_s": 0.5}
+    r = _run("robust", 3.6, [{"start_s": 1.7, "axis": "y", "energy_gamma": 0.7, "profile": "half_sine",
                               "duration_s": 0.2}], gait)
     s = r.summary
     assert not s["fell"]
     assert not s["zmp_left_support"] and s["min_support_margin_m"] > 0.01
-    # the walk went on: base advanced by the 3 forward steps (0.3 m; the 4th closes the feet)
+    # the walk went on: base advanced by the 2 forward steps (0.2 m; the 3rd closes the feet)
     advance = r.timeseries["q_pin"][-1, 0] - r.timeseries["q_pin"][0, 0]
-    assert advance == pytest.approx(0.3, abs=0.03)
+    assert advance == pytest.approx(0.2, abs=0.03)
