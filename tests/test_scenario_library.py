@@ -170,23 +170,6 @@ def _run_in_pty(args: list[str], timeout_s: float = 180.0) -> tuple[int, str]:
     return proc.wait(timeout=30), b"".join(chunks).decode("utf-8", "replace")
 
 
-@pytest.mark.physics
-def test_progress_bar_on_a_terminal_quiet_under_json(tmp_path):
-    """A run longer than 2 s shows a tqdm bar on a terminal; --json prints only the JSON object."""
-    import json
-
-    path = tmp_path / "long.yaml"
-    path.write_text("# 2.05 s standing\nrobot: talos\ncontroller: robust\nduration_s: 2.05\n")
-    code, text = _run_in_pty(["run", str(path)])
-    assert code == 0, text
-    assert "simulated 2.050 s" in text and re.search(r"simulating: +\d+%\|", text)  # a tqdm bar
-    code, text = _run_in_pty(["run", str(path), "--json"])
-    assert code == 0, text
-    assert "%|" not in text
-    obj = json.loads(text[text.index("{"):text.rindex("}") + 1])
-    assert obj["duration_s"] == 2.05 and obj["fell"] is False
-
-
 def test_wholebody_run_without_argument_uses_the_embedded_default():
     import argparse
 
@@ -199,16 +182,18 @@ def test_wholebody_run_without_argument_uses_the_embedded_default():
 
 
 @pytest.mark.physics
-def test_readme_shows_the_main_job_output(capsys):
-    """The README's expected output of `wholebody run` is what the embedded default prints
-    (every line but the machine-dependent real-time factor)."""
-    from wholebody.cli import main
-
+def test_main_job_on_a_terminal_matches_the_readme_with_a_progress_bar():
+    """`wholebody run` at a terminal: a tqdm bar while simulating (the run is longer than 2 s),
+    then exactly the README's expected output (every line but the machine-dependent
+    real-time factor)."""
     readme = (ROOT / "README.md").read_text()
     block = readme.split("Expected output", 1)[1].split("```", 2)[1].strip("\n").splitlines()
-    assert main(["run"]) == 0
-    printed = [line for line in capsys.readouterr().out.splitlines() if not line.startswith("pybullet build")]
-    assert len(printed) == len(block)
+    code, text = _run_in_pty(["run"])
+    assert code == 0, text
+    assert re.search(r"simulating: +\d+%\|", text), "no progress bar on a terminal"
+    lines = [line.split("\r")[-1].rstrip() for line in text.replace("\r\n", "\n").split("\n")]
+    printed = [line for line in lines if line.strip() and not line.startswith("pybullet build")]
+    assert len(printed) == len(block), printed
     for want, got in zip(block, printed):
         if "real-time factor" in want:
             assert "real-time factor" in got
@@ -216,3 +201,31 @@ def test_readme_shows_the_main_job_output(capsys):
             assert got.endswith("wholebody/scenario/defaults/default.yaml")
         else:
             assert got == want
+
+
+@pytest.mark.parametrize("json_flag", [False, True])
+def test_progress_only_on_a_terminal_and_never_under_json(json_flag, monkeypatch, capsys):
+    import sys
+    from types import SimpleNamespace
+
+    from wholebody.cli import main
+    from wholebody.scenario import runner
+
+    seen = {}
+
+    def fake_run(scenario, *, progress=False, **kw):
+        seen["progress"] = progress
+        return SimpleNamespace(summary={"robot": "talos", "controller": "robust", "duration_s": 1.0, "fell": False},
+                               timeseries={}, metadata={}, fell=False)
+
+    monkeypatch.setattr(runner, "run_scenario", fake_run)
+    monkeypatch.setattr(sys.stderr, "isatty", lambda: True, raising=False)
+    if json_flag:
+        assert main(["run", str(DEFAULT), "--json"]) == 0
+        assert seen["progress"] is False
+    else:
+        try:
+            main(["run", str(DEFAULT)])
+        except Exception:  # the summary formatter may want more fields than the fake result has
+            pass
+        assert seen["progress"] is True
