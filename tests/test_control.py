@@ -170,3 +170,21 @@ def test_capture_guard_stops_yielding_once_the_dcm_leaves_the_guard_region():
     assert out.guard_active
     out = loop.step(zero, np.array([0.02, 0.0]), zero, zero, square)
     assert not out.guard_active
+
+
+def test_compare_cli_rejects_unknown_controllers_and_formats_rows():
+    from wholebody.cli import main
+    from wholebody.scenario.comparison import format_table, parse_controllers
+
+    assert parse_controllers("robust, hinf1,rigid") == ["robust", "hinf1", "rigid"]
+    with pytest.raises(ParameterError, match="controllers"):
+        parse_controllers("robust,pid")
+    assert main(["compare", "does-not-matter.yaml", "--controllers", "pid"]) == 2
+    row = {"controller": "robust", "fell": False, "fall_time_s": None, "min_support_margin_m": 0.0241,
+           "zmp_left_support": False}
+    for a in "xy":
+        row.update({f"peak_error_over_sigma_{a}": 0.8525, f"lipm_peak_error_over_sigma_{a}": 0.9,
+                    f"com_error_inf_{a}_m": 0.0255, f"com_error_l2_{a}_m": 0.54, f"cmd_vs_meas_rms_{a}_m": 7e-4})
+    lines = format_table([row]).splitlines()
+    assert len(lines) == 3 and lines[0].count("|") == lines[1].count("|") == lines[2].count("|") == 13
+    assert "| robust | 0.853 | 0.853 | 0.900 | 0.900 | 24.1 | 25.50 |" in lines[2]
