@@ -93,3 +93,22 @@ def test_report_cli_rejects_bad_options(tmp_path, capsys):
     assert capsys.readouterr().err.strip() == "error: seeds: must be an integer >= 1, got 0"
     assert main(["report", "--out", str(tmp_path), "--scenarios", "nope"]) == 2
     assert "error: scenarios: no library scenario 'nope'" in capsys.readouterr().err
+
+
+def test_verdict_lines():
+    from wholebody.report import _verdicts
+    from wholebody.scenario.loader import load_scenario_text
+
+    sc = load_scenario_text("robot: talos\ncontroller: robust\nduration_s: 4.5\n"
+                            "pushes:\n  - {start_s: 0.5, axis: y, energy_gamma: 0.9, profile: worst_case}\n")
+    s = {"fell": False, "zmp_left_support": False, "min_support_margin_m": 0.0902,
+         "zmp": {"y": {"peak_error_m": 0.0475, "sigma_m": 0.055, "lipm_peak_error_m": 0.0495}},
+         "pushes": [{"index": 0, "lipm_equivalent_energy_l2": 608.67, "gamma_certified": 676.3}]}
+    assert _verdicts("w", sc, s) == [
+        "- `w` (talos, robust): worst_case push of 0.9 gamma_y -> peak ZMP error 0.864 sigma_y, same push on the "
+        "LIPM 0.900 sigma; min support margin 90.2 mm: **bound holds**"]
+    s["pushes"][0]["lipm_equivalent_energy_l2"] = 431.0  # the run ended before the push did
+    s["zmp"]["y"]["peak_error_m"] = 0.056
+    line = _verdicts("w", sc, s)[0]
+    assert "(the run ended before the push did: only 0.637 gamma delivered)" in line
+    assert line.endswith("**BOUND VIOLATED**")

@@ -215,10 +215,17 @@ def _verdicts(name: str, scenario: Any, s: dict) -> list[str]:
     """One line per energy push: the paper's bound (peak ZMP error <= sigma for l2 energy <= gamma,
     (11)) checked on this run."""
     lines = []
-    for push in scenario.pushes:
+    pushed = {int(p.get("index", i)): p for i, p in enumerate(s.get("pushes") or [])}
+    for i, push in enumerate(scenario.pushes):
         if push.energy_gamma is None:
             continue
         axis, e = push.axis, float(push.energy_gamma)
+        applied = pushed.get(i, {})
+        delivered = None
+        if applied.get("lipm_equivalent_energy_l2") is not None and applied.get("gamma_certified"):
+            delivered = float(applied["lipm_equivalent_energy_l2"]) / float(applied["gamma_certified"])
+        cut = "" if delivered is None or abs(delivered - e) <= 0.01 * e else (
+            f" (the run ended before the push did: only {delivered:.3f} gamma delivered)")
         peak, lipm = _ratio(s, axis, "peak_error_m"), _ratio(s, axis, "lipm_peak_error_m")
         if peak is None:
             continue
@@ -231,7 +238,7 @@ def _verdicts(name: str, scenario: Any, s: dict) -> list[str]:
                        "ZMP stayed inside (the bound is conservative here)")
         lipm_txt = "" if lipm is None else f", same push on the LIPM {lipm:.3f} sigma"
         fell = ", FELL" if s.get("fell") else ""
-        lines.append(f"- `{name}` ({scenario.robot}, {scenario.controller}): {push.profile} push of {e:g} gamma_{axis} "
+        lines.append(f"- `{name}` ({scenario.robot}, {scenario.controller}): {push.profile} push of {e:g} gamma_{axis}{cut} "
                      f"-> peak ZMP error {peak:.3f} sigma_{axis}{lipm_txt}; min support margin "
                      f"{_f(s.get('min_support_margin_m'), '{:.1f}', 1e3)} mm{fell}: **{verdict}**")
     return lines
