@@ -6,7 +6,8 @@ the largest that keeps the measured ZMP strictly inside the support polygon, per
 Each figure is a bisection on the force magnitude with real runs of the scenario runner
 (`robot: talos, controller: rigid`, push at 0.5 s); "strictly inside" means the summary's
 ``zmp_left_support`` is false (margin never below 0.1 mm at 1 ms sampling); "survived" means
-no fall in an 8 s run and upright at its end (:data:`SURVIVAL_DURATION_S`). The bracket
+no fall (trunk tilt > 30 deg or base collapse, :mod:`wholebody.sim.fall`) in an 8 s run
+(:data:`SURVIVAL_DURATION_S`). The bracket
 [lo, hi] printed is: lo passes, hi fails.
 
     /work/venv/bin/python scripts/baseline_sweep.py [--resolution 1.0] [--workers 2] [--json out.json]
@@ -26,10 +27,12 @@ POINTS = {"CoM": None, "torso": "torso_2_link"}
 
 SURVIVAL_DURATION_S = 8.0
 """A tipping rigid Talos can linger near its tipping point for seconds before it falls (a 402 N
-CoM push in x fell only at 3.1 s): survival runs last 8 s and must end upright."""
+CoM push in x fell only at 3.1 s): survival runs last 8 s without a fall."""
 
 RECOVERED_TILT_RAD = 0.05
-"""Upright at the end: trunk tilt below this and both feet in contact."""
+"""Reported, not a criterion: at the end, trunk tilt below this and both feet in contact (after
+lateral pushes Talos keeps rocking from foot to foot for seconds, so this often fails although
+the robot is in no danger of falling)."""
 
 
 def run_once(direction: str, link: str | None, force_n: float, duration_s: float) -> dict:
@@ -57,7 +60,7 @@ def bisect(direction: str, point: str, criterion: str, lo: float, hi: float, res
 
     def passes(f: float) -> tuple[bool, dict]:
         s = run_once(direction, link, f, duration)
-        ok = s["recovered"] if criterion == "survived" else (not s["zmp_left_support"] and not s["fell"])
+        ok = (not s["fell"]) if criterion == "survived" else (not s["zmp_left_support"] and not s["fell"])
         return ok, s
 
     ok_hi, _ = passes(hi)
@@ -80,6 +83,7 @@ def bisect(direction: str, point: str, criterion: str, lo: float, hi: float, res
         out["max_trunk_tilt_rad_at_lo"] = last_ok["max_trunk_tilt_rad"]
         out["foot_lifted_at_lo"] = last_ok["foot_lifted"]
         out["final_trunk_tilt_rad_at_lo"] = last_ok["final_trunk_tilt_rad"]
+        out["recovered_at_lo"] = last_ok["recovered"]
     return out
 
 

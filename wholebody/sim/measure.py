@@ -106,15 +106,23 @@ class Sensors:
         wrenches, motor = b.ankle_wrenches()
         g = self._g
         soles, forces, fzs, cops, cops_ft, fzs_ft, contact, tilt, lift = {}, {}, {}, {}, {}, {}, {}, {}, {}
+        keys: dict = {}
         for i, s in enumerate(SIDES):
             H = pin.updateFramePlacement(model, data, self._sole_fid[s]).homogeneous
             soles[s] = H
             (r00, r01, r02, tx), (r10, r11, r12, ty), (r20, r21, r22, tz), _ = H.tolist()
+            keys[s] = (tx, ty, tz, r01, r02, r10, r12, r20, r21)
             pts = contacts[s]
             fz, cx, cy = cop_from_contact_points(pts)
             fzs[s] = fz
             cops[s] = (cx, cy)
-            forces[s] = (sum(pt[4][0] for pt in pts), sum(pt[4][1] for pt in pts), sum(pt[4][2] for pt in pts))
+            fx_ = fy_ = fz_ = 0.0
+            for pt in pts:
+                f = pt[4]
+                fx_ += f[0]
+                fy_ += f[1]
+                fz_ += f[2]
+            forces[s] = (fx_, fy_, fz_)
             in_contact = fz > CONTACT_FORCE_THRESHOLD_N
             contact[s] = in_contact
             tilt[s] = math.acos(r22 if r22 < 1.0 else 1.0)
@@ -136,7 +144,7 @@ class Sensors:
                 fzs_ft[s] = 0.0
         zmp = combine_cops((fzs["left"], fzs["right"]), (cops["left"], cops["right"]))
         zmp_ft = combine_cops((fzs_ft["left"], fzs_ft["right"]), (cops_ft["left"], cops_ft["right"]))
-        polygon = self._support(soles, contact)
+        polygon = self._support(soles, contact, keys)
         margin = self._margin(zmp, polygon)
         r22 = float(pin.updateFramePlacement(model, data, self._trunk_fid).rotation[2, 2])
         trunk_tilt = math.acos(r22 if r22 < 1.0 else 1.0)
@@ -148,19 +156,27 @@ class Sensors:
             trunk_tilt_rad=trunk_tilt, base_height_m=float(q[2]),
         )
 
-    def _support(self, soles: dict, contact: dict) -> np.ndarray:
+    def _support(self, soles: dict, contact: dict, keys: dict) -> np.ndarray:
         """Support polygon, recomputed only when the contacts changed or a sole moved more
-        than :data:`POLYGON_REUSE_TOLERANCE_M` (position, or rotation entries)."""
+        than :data:`POLYGON_REUSE_TOLERANCE_M` (``keys``: sole translation and the rotation
+        entries that move the corners, per side)."""
         key = (contact["left"], contact["right"])
         if self._polygon is not None and key == self._polygon_key:
             tol = POLYGON_REUSE_TOLERANCE_M
-            if all(abs(a - b) < tol for s in SIDES
-                   for a, b in zip(soles[s][:3].ravel().tolist(), self._polygon_soles[s])):
+            reuse = True
+            for s in SIDES:
+                for a, b in zip(keys[s], self._polygon_soles[s]):
+                    if abs(a - b) >= tol:
+                        reuse = False
+                        break
+                if not reuse:
+                    break
+            if reuse:
                 return self._polygon
         corners = {s: self._corners[s] @ soles[s][:3, :3].T + soles[s][:3, 3] for s in SIDES}
         polygon = support_polygon(corners, contact)
         self._polygon, self._polygon_key = polygon, key
-        self._polygon_soles = {s: soles[s][:3].ravel().tolist() for s in SIDES}
+        self._polygon_soles = dict(keys)
         # edge lines (a, b, c) with a x + b y - c = signed distance (> 0 inside, ccw)
         n = len(polygon)
         lines = []
