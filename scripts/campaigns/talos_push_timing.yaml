@@ -1,4 +1,4 @@
-# Talos, robust controller: lateral 0.1 s pushes at random onsets and magnitudes (sampled
+# Talos, robust controller: lateral 0.1 s pushes (rectangle or half-sine, same peak) at random onsets and magnitudes (sampled
 # entries): 2 shapes x 24 draws, seed 0.
 #   wholebody sweep scripts/campaigns/talos_push_timing.yaml --out out/talos_push_timing
 name: talos_push_timing
