@@ -6,7 +6,9 @@ Definitions (per controller and push direction, over the ``ok`` rows of the stor
   ``axis: x|y`` pushes (180/270 when ``energy_gamma`` < 0); degrees in [0, 360).
 * push energy: the summary's ``pushes.0.energy_l2`` (paper sense, ``(sum_k f[k]^2)^(1/2)`` over
   1 ms samples); in units of gamma: ``energy_l2 / gamma_certified`` when the summary reports
-  ``pushes.0.gamma_certified``, else the scenario's ``energy_gamma``.
+  ``pushes.0.gamma_certified``, else the scenario's ``energy_gamma``, else (a force push along
+  an axis) ``energy_l2 / gamma_certified`` of the robot's robust controller on that axis
+  (:func:`gamma_certified`, synthesized here).
 * *ZMP inside*: ``zmp_left_support`` is false (the measured ZMP stayed strictly inside the support
   polygon); *survived*: ``fell`` is false.
 * admissible energy (inside / survived): the largest tested energy such that every tested
@@ -27,6 +29,7 @@ from __future__ import annotations
 import json
 import math
 from dataclasses import dataclass, replace
+from functools import lru_cache
 from pathlib import Path
 from typing import Any, Iterable
 
@@ -97,14 +100,19 @@ def case_views(rows: list[dict[str, Any]]) -> list[CaseView]:
         controller = row.get("controller") or scenario.get("controller") or "?"
         energy = _num(row.get("pushes.0.energy_l2"))
         gamma_cert = _num(row.get("pushes.0.gamma_certified"))
+        direction = push_direction_deg(push) if push else None
+        axis = _axis_of(push, direction)
         if energy is not None and gamma_cert:
             energy_gamma = energy / gamma_cert
+        elif push.get("energy_gamma") is not None:
+            energy_gamma = abs(float(push["energy_gamma"]))
+        elif energy is not None and axis is not None and scenario.get("robot"):
+            gamma = gamma_certified(str(scenario["robot"]), axis)
+            energy_gamma = energy / gamma if gamma else None
         else:
-            energy_gamma = _num(push.get("energy_gamma"))
-            energy_gamma = abs(energy_gamma) if energy_gamma is not None else None
-        direction = push_direction_deg(push) if push else None
+            energy_gamma = None
         views.append(CaseView(
-            controller=str(controller), direction_deg=direction, axis=_axis_of(push, direction),
+            controller=str(controller), direction_deg=direction, axis=axis,
             energy_l2=energy, energy_gamma=energy_gamma,
             inside=not bool(row.get("zmp_left_support")), survived=not bool(row.get("fell")),
             profile=push.get("profile"),
@@ -112,6 +120,26 @@ def case_views(rows: list[dict[str, Any]]) -> list[CaseView]:
     if len({v.profile for v in views}) > 1:  # one curve per controller and push shape
         views = [replace(v, controller=f"{v.controller} ({v.profile})") for v in views]
     return views
+
+
+@lru_cache(maxsize=None)
+def gamma_certified(robot: str, axis: str) -> float | None:
+    """gamma_certified of ``robot``'s robust controller (Theorem 1 optimum) on ``axis``, for
+    force pushes along an axis (energy pushes carry it in their summary). None if unavailable."""
+    try:
+        from ..synthesis import synthesize_robust
+
+        if robot == "paper":
+            from ..params import load_robot_params
+
+            params = load_robot_params("paper")
+        else:
+            from ..body import load_robot_model
+
+            params = load_robot_model(robot).robot_params()
+        return float(synthesize_robust(params, axis).gamma_certified)
+    except Exception:  # noqa: BLE001 - a summary without this plot is still a summary
+        return None
 
 
 def _num(value: Any) -> float | None:
