@@ -120,6 +120,9 @@ def main() -> int:
         print(f"  model load first {over['model_first_s']:.3f} s, cached {over['model_cached_s'] * 1e6:.1f} us "
               f"(a worker pays the first once, in its initializer)")
         print(f"  IK setup (WholeBodyIK) first {over['ik_setup_first_s']:.3f} s, again {over['ik_setup_again_s']:.3f} s")
+        warm = in_fresh_process("import json; from wholebody.campaign.executor import warm_up; "
+                                f"print(json.dumps(warm_up(['talos'], [{args.controller!r}])))")
+        print("  worker warm-up (once per worker): " + ", ".join(f"{k} {v:.3f} s" for k, v in warm.items()))
     rows = results[1][2]
     physics = []
     for r in rows:
