@@ -415,13 +415,27 @@ def test_lipm_runner_matches_simulate_tracking_and_the_certified_bound():
     assert z["peak_error_m"] / z["sigma_m"] == pytest.approx(0.9, rel=1e-6)
 
 
+def model_cache_probe_runner(scenario):
+    """The real runner; the summary also reports the worker's load_robot_model cache counters."""
+    from wholebody.body import load_robot_model
+    from wholebody.campaign.executor import default_runner
+
+    summary = dict(default_runner(scenario).summary)
+    info = load_robot_model.cache_info()
+    summary.update(model_cache_misses=info.misses, model_cache_hits=info.hits)
+    return summary
+
+
 def test_a_talos_case_runs_through_the_pool(tmp_path):
     base = {"robot": "talos", "controller": "rigid", "duration_s": 0.3, "gait": {"type": "stand"},
             "pushes": [{"start_s": 0.1, "duration_s": 0.1, "profile": "rectangle", "force_n": [0.0, 0.0, 0.0]}]}
     spec = parse_campaign({"base": base, "grid": {"pushes.0.direction_deg": [0.0, 90.0], "pushes.0.magnitude_n": [30.0]}})
-    report = run_cases(expand(spec), store_for(spec, tmp_path), workers=1)
+    report = run_cases(expand(spec), store_for(spec, tmp_path), workers=1, runner=model_cache_probe_runner)
     rows = ResultStore(tmp_path).read().to_pylist()
     assert (report.ok, report.errors) == (2, 0), [r["error"] for r in rows]
+    # the worker loaded the model once (in its initializer) and both cases reused it
+    assert [r["model_cache_misses"] for r in rows] == [1, 1]
+    assert [r["model_cache_hits"] >= 1 for r in rows] == [True, True]
     for row in rows:
         assert row["robot"] == "talos" and row["fell"] is False and row["zmp_left_support"] is False
         assert row["pushes.0.energy_l2"] == pytest.approx(300.0, rel=1e-6)
