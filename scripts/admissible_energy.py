@@ -28,7 +28,7 @@ START_S = 0.3
 
 def _inside(args: tuple) -> tuple:
     """One run: (controller, axis, shape, E, duration) -> (key, E, inside, fell, peak/sigma)."""
-    controller, axis, shape, E, duration = args
+    controller, axis, shape, E, duration, options = args
     from wholebody.scenario.runner import run_scenario
     from wholebody.scenario.schema import Scenario
 
@@ -40,7 +40,7 @@ def _inside(args: tuple) -> tuple:
         run_s = START_S + 3.2 + 1.5  # the worst case lasts ~3.1 s (its end is the predicted peak), then 1.5 s
     sc = Scenario.model_validate({"robot": "talos", "controller": controller, "duration_s": run_s,
                                   "gait": {"type": "stand"}, "pushes": [push]})
-    s = run_scenario(sc).summary
+    s = run_scenario(sc, controller_options=options or None).summary
     z = s["zmp"][axis]
     return (controller, axis, shape), float(E), not s["zmp_left_support"], bool(s["fell"]), \
         z["peak_error_m"] / z["sigma_m"]
@@ -84,6 +84,7 @@ def main() -> None:
     ap.add_argument("--duration", type=float, default=0.1, help="rectangle / half-sine duration [s]")
     ap.add_argument("--iterations", type=int, default=6)
     ap.add_argument("--bracket", help="lo,hi initial bracket of E for every shape (default per shape)")
+    ap.add_argument("--options", default="{}", help="controller options as JSON (inner-loop gains), not for rigid")
     ap.add_argument("--jobs", type=int, default=2)
     ap.add_argument("--md", help="write the Markdown table here")
     ap.add_argument("--json", help="write the raw results here")
@@ -99,7 +100,8 @@ def main() -> None:
     t0 = time.time()
     with ProcessPoolExecutor(a.jobs) as pool:
         # check the bracket ends first, then bisect (geometric midpoints)
-        tasks = [(k[0], k[1], k[2], E, a.duration) for k in keys for E in (lo[k], hi[k])]
+        opts = json.loads(a.options)
+        tasks = [(k[0], k[1], k[2], E, a.duration, opts if k[0] != "rigid" else {}) for k in keys for E in (lo[k], hi[k])]
         ends = {}
         for key, E, inside, fell, peak in pool.map(_inside, tasks):
             log.append((key, E, inside, fell, peak))
@@ -116,7 +118,8 @@ def main() -> None:
             else:
                 open_keys.append(k)
         for it in range(a.iterations):
-            tasks = [(k[0], k[1], k[2], math.sqrt(lo[k] * hi[k]), a.duration) for k in open_keys]
+            tasks = [(k[0], k[1], k[2], math.sqrt(lo[k] * hi[k]), a.duration, opts if k[0] != "rigid" else {})
+                     for k in open_keys]
             for key, E, inside, fell, peak in pool.map(_inside, tasks):
                 log.append((key, E, inside, fell, peak))
                 print("run", *key, f"E={E:.4f}", "inside" if inside else "outside", "fell" if fell else "",
