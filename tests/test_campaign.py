@@ -479,3 +479,27 @@ def test_direction_helper_in_the_base_push():
     with pytest.raises(ScenarioError) as info:
         parse_campaign({"base": bad})
     assert info.value.field == "base.pushes.0.direction_deg"
+
+
+def test_a_case_that_kills_its_dask_worker_is_an_error_row(tmp_path, monkeypatch):
+    distributed = pytest.importorskip("distributed")
+    import dask
+
+    spec = parse_campaign(direction_campaign(magnitudes=(20.0, 60.0), directions=(90.0,), controllers=("robust",)))
+    cases = expand(spec)
+    kill_dir = tmp_path / "kills"
+    kill_dir.mkdir()
+    monkeypatch.setenv("WB_TEST_KILL_DIR", str(kill_dir))
+    monkeypatch.setenv("WB_TEST_KILL_ALWAYS", "1")
+    # one retry of a task whose worker died, and one task per worker thread at a time, so that
+    # only the killing case is on the worker when it dies (innocent queued cases are rerun)
+    with dask.config.set({"distributed.scheduler.allowed-failures": 1,
+                          "distributed.scheduler.worker-saturation": 1.0}):
+        with distributed.LocalCluster(n_workers=1, threads_per_worker=1, processes=True,
+                                      dashboard_address=":0") as cluster:
+            report = run_cases(cases, store_for(spec, tmp_path / "out"), scheduler=cluster.scheduler_address,
+                               runner=worker_killing_runner)
+    assert (report.ok, report.errors, report.not_run) == (1, 1, 0)
+    assert list(kill_dir.glob("killed-*"))  # a worker process really died
+    (err,) = [r for r in ResultStore(tmp_path / "out").read().to_pylist() if r["status"] == "error"]
+    assert err["error"].startswith("KilledWorker") and err["grid.pushes.0.magnitude_n"] == 60.0
