@@ -80,6 +80,21 @@ def test_short_rectangles_discriminate():
     assert not robust["zmp_left_support"] and not robust["fell"]
 
 
+def test_tuning_b_lateral_rectangle_three_times_rigid():
+    # y, 0.1 s rectangles at the CoM: the rigid posture leaves at 130 N (its limit is 124-127 N);
+    # the robust controller with inner-loop tuning B keeps the ZMP inside at 3x that, 390 N
+    def rect_y(controller: str, force_n: float, **options):
+        sc = Scenario.model_validate({"robot": "talos", "controller": controller, "duration_s": 0.9,
+                                      "gait": {"type": "stand"},
+                                      "pushes": [{"start_s": 0.1, "duration_s": 0.1, "force_n": [0.0, force_n, 0.0],
+                                                  "profile": "rectangle"}]})
+        return run_scenario(sc, controller_options=options or None).summary
+
+    assert rect_y("rigid", 130.0)["zmp_left_support"]
+    b = rect_y("robust", 390.0, observer_cutoff_hz=160.0, k_z_per_s=3.0)
+    assert not b["zmp_left_support"] and not b["fell"]
+
+
 def test_walk_with_lateral_push_continues():
     gait = {"type": "walk", "n_steps": 3, "step_length_m": 0.1, "step_duration_s": 0.8, "start_s": 0.5}
     r = _run("robust", 3.6, [{"start_s": 1.7, "axis": "y", "energy_gamma": 0.7, "profile": "half_sine",
