@@ -24,12 +24,12 @@ from pathlib import Path
 
 import numpy as np
 
-from .exceptions import ParameterError
-from .gait import com_reference, plan_footsteps, zmp_reference
-from .gait.zmp_reference import ZmpReference
-from .lipm import DiscreteLipm, discretize, simulate_tracking, zmp_error_response
-from .params import RobotParams
-from .synthesis import (energy_to_peak_gain, gamma_certified, hinf_norm, synthesize_hinf,
+from ..exceptions import ParameterError
+from ..gait import com_reference, plan_footsteps, zmp_reference
+from ..gait.zmp_reference import ZmpReference
+from ..lipm import DiscreteLipm, discretize, simulate_tracking, zmp_error_response
+from ..params import RobotParams
+from ..synthesis import (energy_to_peak_gain, gamma_certified, hinf_norm, synthesize_hinf,
                         synthesize_robust, worst_case_disturbance)
 
 PAPER_GAINS = {
@@ -284,7 +284,7 @@ def write_outputs(rep: Reproduction, out_dir: Path) -> list[Path]:
     summary = summary_dict(rep)
     (out_dir / "summary.json").write_text(json.dumps(summary, indent=2, sort_keys=True) + "\n")
     written.append(out_dir / "summary.json")
-    from .reproduce_figures import draw_figures  # matplotlib, loaded late
+    from .figures import draw_figures  # matplotlib, loaded late
 
     written += draw_figures(rep, out_dir)
     return written

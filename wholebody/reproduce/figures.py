@@ -7,10 +7,10 @@ from typing import TYPE_CHECKING
 
 import numpy as np
 
-from .exceptions import DependencyError
+from ..exceptions import DependencyError
 
 if TYPE_CHECKING:  # pragma: no cover
-    from .reproduce import Reproduction
+    from .reproduction import Reproduction
 
 
 def _plt():
