@@ -9,6 +9,8 @@ from typing import Any
 
 import numpy as np
 
+from wholebody.gait.support_region import convex_hull, signed_margin
+
 
 @dataclass(frozen=True)
 class SyntheticRun:
@@ -16,35 +18,6 @@ class SyntheticRun:
     timeseries: dict[str, np.ndarray]
     metadata: dict[str, Any]
     fell: bool = False
-
-
-def convex_hull_ccw(points: np.ndarray) -> np.ndarray:
-    """Andrew's monotone chain, counter-clockwise, no repeated last point."""
-    pts = sorted(map(tuple, np.round(points, 12)))
-    def cross(o, a, b):
-        return (a[0] - o[0]) * (b[1] - o[1]) - (a[1] - o[1]) * (b[0] - o[0])
-    lower, upper = [], []
-    for p in pts:
-        while len(lower) >= 2 and cross(lower[-2], lower[-1], p) <= 0:
-            lower.pop()
-        lower.append(p)
-    for p in reversed(pts):
-        while len(upper) >= 2 and cross(upper[-2], upper[-1], p) <= 0:
-            upper.pop()
-        upper.append(p)
-    return np.array(lower[:-1] + upper[:-1])
-
-
-def polygon_margin(poly: np.ndarray, p: np.ndarray) -> float:
-    """Signed distance of p to a convex CCW polygon (> 0 inside)."""
-    n = len(poly)
-    d = []
-    for i in range(n):
-        a, b = poly[i], poly[(i + 1) % n]
-        e = b - a
-        normal = np.array([-e[1], e[0]]) / np.hypot(*e)  # inward for CCW
-        d.append(float(np.dot(p - a, normal)))
-    return min(d)
 
 
 def synthetic_talos_run(duration_s: float = 1.0, dt_s: float = 0.001, push_n: float = 60.0) -> SyntheticRun:
@@ -58,7 +31,7 @@ def synthetic_talos_run(duration_s: float = 1.0, dt_s: float = 0.001, push_n: fl
     q = np.tile(q0, (n, 1))
     q[:, 1] += sway
     corners = np.vstack([robot.foot_corners_in_world(q0, s)[:, :2] for s in ("left", "right")])
-    hull = convex_hull_ccw(corners)
+    hull = convex_hull(corners)
     poly = np.full((n, 8, 2), np.nan)
     poly[:, : len(hull)] = hull
     com0 = robot.com(q0)
@@ -70,7 +43,7 @@ def synthetic_talos_run(duration_s: float = 1.0, dt_s: float = 0.001, push_n: fl
     push = np.zeros((n, 3))
     on = (t >= 0.3 * duration_s) & (t < 0.3 * duration_s + 0.1)
     push[on, 1] = push_n
-    margin = np.array([polygon_margin(hull, z) for z in zmp])
+    margin = np.array([signed_margin(z, hull) for z in zmp])
     ts = {
         "time_s": t, "q_pin": q,
         "com_ref_m": np.tile(com0[:2], (n, 1)), "com_cmd_m": com.copy(), "com_meas_m": com,

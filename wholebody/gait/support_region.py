@@ -8,6 +8,8 @@ strictly inside (u is clamped to the polygon shrunk by a safety margin). Vertice
 
 from __future__ import annotations
 
+import math
+
 import numpy as np
 
 from ..exceptions import ParameterError
@@ -23,10 +25,10 @@ def clean_vertices(vertices_in_world_m: np.ndarray) -> np.ndarray:
 
 
 def convex_hull(points: np.ndarray) -> np.ndarray:
-    """Andrew's monotone chain: counter-clockwise hull of 2-D points, shape (n, 2)."""
-    pts = sorted(set(map(tuple, np.round(np.asarray(points, dtype=float), 12))))
-    if len(pts) < 3:
-        return np.array(pts, dtype=float)
+    """Convex hull (Andrew's monotone chain) of 2-D points, counter-clockwise, no repeats, shape (n, 2)."""
+    pts = sorted({(float(p[0]), float(p[1])) for p in points})
+    if len(pts) <= 2:
+        return np.array(pts, dtype=float).reshape(-1, 2)
 
     def cross(o, a, b):
         return (a[0] - o[0]) * (b[1] - o[1]) - (a[1] - o[1]) * (b[0] - o[0])
@@ -44,22 +46,33 @@ def convex_hull(points: np.ndarray) -> np.ndarray:
     return np.array(lower[:-1] + upper[:-1], dtype=float)
 
 
-def signed_margin(point_m: np.ndarray, hull_ccw_m: np.ndarray) -> float:
-    """Signed distance of ``point_m`` to the boundary of a convex CCW polygon (>0 inside) [m]."""
-    p = np.asarray(point_m, dtype=float)
-    a = hull_ccw_m
-    b = np.roll(hull_ccw_m, -1, axis=0)
-    edge = b - a
-    length = np.linalg.norm(edge, axis=1)
-    inward = np.stack([-edge[:, 1], edge[:, 0]], axis=1) / length[:, None]
-    dist = np.einsum("ij,ij->i", p[None, :] - a, inward)
-    inside = float(np.min(dist))
-    if inside >= 0.0:
-        return inside
-    # outside: Euclidean distance to the polygon, negative
-    t = np.clip(np.einsum("ij,ij->i", p[None, :] - a, edge) / length**2, 0.0, 1.0)
-    nearest = a + t[:, None] * edge
-    return -float(np.min(np.linalg.norm(nearest - p[None, :], axis=1)))
+def signed_margin(point: tuple[float, float], polygon: np.ndarray) -> float:
+    """Signed distance of ``point`` to a convex counter-clockwise polygon (>0 inside) [m].
+
+    Pure Python on purpose: the simulator calls it every 1 ms step.
+
+    NaN if the point is NaN or the polygon has fewer than 3 vertices.
+    """
+    px, py = float(point[0]), float(point[1])
+    n = len(polygon)
+    if n < 3 or math.isnan(px) or math.isnan(py):
+        return math.nan
+    inside = True
+    best_in = math.inf
+    best_out = math.inf
+    for i in range(n):
+        ax, ay = polygon[i]
+        bx, by = polygon[(i + 1) % n]
+        ex, ey = bx - ax, by - ay
+        length = math.hypot(ex, ey)
+        d = (ex * (py - ay) - ey * (px - ax)) / length  # >0 left of edge = inside (ccw)
+        if d < 0:
+            inside = False
+        best_in = min(best_in, d)
+        t = ((px - ax) * ex + (py - ay) * ey) / (length * length)
+        t = min(1.0, max(0.0, t))
+        best_out = min(best_out, math.hypot(px - ax - t * ex, py - ay - t * ey))
+    return best_in if inside else -best_out
 
 
 def shrink(hull_ccw_m: np.ndarray, margin_m: float) -> np.ndarray:

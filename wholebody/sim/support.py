@@ -16,61 +16,14 @@ import math
 
 import numpy as np
 
+from ..gait.support_region import convex_hull, signed_margin
+
 EDGE_TOLERANCE_M = 1e-4
 """A measured ZMP closer than this to the support boundary (or outside) has reached the edge."""
 
 TILT_THRESHOLD_RAD = math.radians(1.0)
 LIFT_THRESHOLD_M = 0.002
 MAX_VERTICES = 8
-
-
-def convex_hull(points: np.ndarray) -> np.ndarray:
-    """Convex hull (Andrew's monotone chain) of 2-D points, counter-clockwise, no repeats."""
-    pts = sorted({(float(p[0]), float(p[1])) for p in points})
-    if len(pts) <= 2:
-        return np.array(pts, dtype=float).reshape(-1, 2)
-
-    def cross(o, a, b):
-        return (a[0] - o[0]) * (b[1] - o[1]) - (a[1] - o[1]) * (b[0] - o[0])
-
-    lower: list = []
-    for p in pts:
-        while len(lower) >= 2 and cross(lower[-2], lower[-1], p) <= 0:
-            lower.pop()
-        lower.append(p)
-    upper: list = []
-    for p in reversed(pts):
-        while len(upper) >= 2 and cross(upper[-2], upper[-1], p) <= 0:
-            upper.pop()
-        upper.append(p)
-    return np.array(lower[:-1] + upper[:-1], dtype=float)
-
-
-def signed_margin(point: tuple[float, float], polygon: np.ndarray) -> float:
-    """Signed distance of ``point`` to a convex counter-clockwise polygon (>0 inside) [m].
-
-    NaN if the point is NaN or the polygon has fewer than 3 vertices.
-    """
-    px, py = float(point[0]), float(point[1])
-    n = len(polygon)
-    if n < 3 or math.isnan(px) or math.isnan(py):
-        return math.nan
-    inside = True
-    best_in = math.inf
-    best_out = math.inf
-    for i in range(n):
-        ax, ay = polygon[i]
-        bx, by = polygon[(i + 1) % n]
-        ex, ey = bx - ax, by - ay
-        length = math.hypot(ex, ey)
-        d = (ex * (py - ay) - ey * (px - ax)) / length  # >0 left of edge = inside (ccw)
-        if d < 0:
-            inside = False
-        best_in = min(best_in, d)
-        t = ((px - ax) * ex + (py - ay) * ey) / (length * length)
-        t = min(1.0, max(0.0, t))
-        best_out = min(best_out, math.hypot(px - ax - t * ex, py - ay - t * ey))
-    return best_in if inside else -best_out
 
 
 def support_polygon(corners_by_foot: dict[str, np.ndarray], in_contact: dict[str, bool]) -> np.ndarray:
