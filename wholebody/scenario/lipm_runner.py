@@ -170,30 +170,14 @@ def _timeseries(t, x, u, force, margin, sigma, h) -> dict[str, np.ndarray]:
 
 
 def _summary(scenario, params, z, margin, fell, fall_time, pushes, force, dt, wall_s, n) -> dict:
-    from ..disturbances import energy_l2, impulse_ns
+    from .summary import push_summary
 
     zmp = {}
     for j, axis in enumerate(AXES):
         peak = float(np.max(np.abs(z[:, j]))) if n else 0.0
         zmp[axis] = {"peak_error_m": peak, "sigma_m": float(params.sigma(axis)), "lipm_peak_error_m": peak,
                      "commanded_vs_measured_rms_m": 0.0}
-    rows = []
-    for rp in pushes:
-        s = rp.samples_n
-        norms = np.linalg.norm(s, axis=1)
-        imp = impulse_ns(s, dt)
-        e2 = energy_l2(s)
-        row = {"index": rp.index, "profile": rp.spec.profile, "link": None,
-               "start_s": float(rp.push.profile.start_s),
-               "duration_s": float(rp.push.profile.end_s - rp.push.profile.start_s),
-               "peak_force_n": float(norms.max()) if n else 0.0, "impulse_ns": float(np.linalg.norm(imp)),
-               "impulse_vector_ns": [float(v) for v in imp], "energy_l2": e2, "lipm_equivalent_scale": 1.0,
-               "lipm_equivalent_energy_l2": e2, "lipm_equivalent_peak_force_n": float(norms.max()) if n else 0.0,
-               "applied": bool(np.any(norms > 0))}
-        if rp.spec.energy_gamma is not None:
-            row.update(axis=rp.spec.axis, energy_gamma=rp.spec.energy_gamma, gamma_certified=rp.gamma_certified,
-                       energy_target_l2=rp.energy_target_l2)
-        rows.append(row)
+    rows = [push_summary(rp, dt, 1.0, applied=bool(np.any(rp.samples_n != 0))) for rp in pushes]
     simulated = n * dt
     return {
         "robot": "paper", "controller": scenario.controller, "duration_s": float(scenario.duration_s),

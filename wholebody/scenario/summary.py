@@ -84,30 +84,9 @@ def build_summary(*, scenario: Any, params: Any, timeseries: dict, pushes: list,
     for rp in pushes:
         prof = rp.push.profile
         in_push |= (t >= prof.start_s) & (t < prof.end_s + PUSH_WINDOW_TAIL_S)
-        s = rp.samples_n
-        imp = impulse_ns(s, dt_s)
-        norms = np.linalg.norm(s, axis=1)
         point = onset_points.get(rp.index)
         scale = float(point[2] / com_height_m) if point is not None else None
-        e2 = energy_l2(s)
-        row = {
-            "index": rp.index,
-            "profile": rp.spec.profile,
-            "link": rp.spec.link,
-            "start_s": float(prof.start_s),
-            "duration_s": float(prof.end_s - prof.start_s),
-            "peak_force_n": float(norms.max()),
-            "impulse_ns": float(np.linalg.norm(imp)),
-            "impulse_vector_ns": [float(x) for x in imp],
-            "energy_l2": e2,
-            "lipm_equivalent_scale": scale,
-            "lipm_equivalent_energy_l2": None if scale is None else e2 * scale,
-            "lipm_equivalent_peak_force_n": None if scale is None else float(norms.max()) * scale,
-            "applied": point is not None,
-        }
-        if rp.spec.energy_gamma is not None:
-            row.update(axis=rp.spec.axis, energy_gamma=rp.spec.energy_gamma, gamma_certified=rp.gamma_certified,
-                       energy_target_l2=rp.energy_target_l2)
+        row = push_summary(rp, dt_s, scale, applied=point is not None)
         push_rows.append(row)
 
     def rms(mask: np.ndarray) -> float | None:
@@ -164,6 +143,48 @@ def format_summary(summary: dict) -> str:
     for p in summary["pushes"]:
         lines.append(f"  push {p['index']}: {p['profile']} at {p['link'] or 'CoM'} peak {p['peak_force_n']:.1f} N, "
                      f"impulse {p['impulse_ns']:.2f} N s, energy {p['energy_l2']:.1f}")
+        frac = p.get("energy_delivered_fraction")
+        if frac is not None and frac < 0.99:
+            lines.append(f"    warning: the run ended before push {p['index']} did: "
+                         f"{frac:.1%} of its requested energy delivered")
     rtf = summary["realtime_factor"]
     lines.append(f"  real-time factor     {'n/a' if rtf is None else f'{rtf:.2f}'}")
     return "\n".join(lines)
+
+
+def push_summary(rp: Any, dt_s: float, scale: float | None, applied: bool) -> dict:
+    """One entry of the summary's ``pushes`` list for a resolved push ``rp``.
+
+    ``scale`` is the LIPM-equivalent factor z_point / z_CoM (None if the push never met the
+    robot); the energy is the paper's l2 norm of the 1 ms samples actually applied in the run.
+    """
+    prof = rp.push.profile
+    s = rp.samples_n
+    imp = impulse_ns(s, dt_s)
+    norms = np.linalg.norm(s, axis=1)
+    peak = float(norms.max()) if len(norms) else 0.0
+    e2 = energy_l2(s)
+    row = {
+        "index": rp.index,
+        "profile": rp.spec.profile,
+        "link": rp.spec.link,
+        "start_s": float(prof.start_s),
+        "duration_s": float(prof.end_s - prof.start_s),
+        "peak_force_n": peak,
+        "impulse_ns": float(np.linalg.norm(imp)),
+        "impulse_vector_ns": [float(x) for x in imp],
+        "energy_l2": e2,
+        "lipm_equivalent_scale": scale,
+        "lipm_equivalent_energy_l2": None if scale is None else e2 * scale,
+        "lipm_equivalent_peak_force_n": None if scale is None else peak * scale,
+        "applied": applied,
+    }
+    if rp.spec.energy_gamma is not None:
+        delivered = e2 * (scale if scale is not None else 1.0)
+        row.update(axis=rp.spec.axis, energy_gamma=rp.spec.energy_gamma, gamma_certified=rp.gamma_certified,
+                   energy_target_l2=rp.energy_target_l2,
+                   # < 1 when the run (or a fall) ended before the push did: a worst case (16)
+                   # puts its energy at its end, so a cut push is a much weaker push
+                   energy_delivered_fraction=(float(delivered / rp.energy_target_l2)
+                                              if rp.energy_target_l2 else None))
+    return row
