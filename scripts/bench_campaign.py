@@ -57,6 +57,27 @@ def throughput(spec_dict: dict, workers: int) -> tuple[float, list[float], list[
     return wall, [r["wall_time_s"] for r in rows], rows
 
 
+def _burn(n: int) -> float:
+    t0 = time.perf_counter()
+    x = 0
+    for i in range(n):
+        x += i * i
+    return time.perf_counter() - t0
+
+
+def machine_parallel_speedup(n: int = 10_000_000) -> float:
+    """Speed-up of 2 processes over 1 on a trivially parallel pure-Python loop: the ceiling of
+    any 2-worker ratio on this machine right now (2.0 on two free cores)."""
+    import multiprocessing as mp
+
+    one = _burn(n)
+    with mp.get_context("fork").Pool(2) as pool:
+        t0 = time.perf_counter()
+        pool.map(_burn, [n, n])
+        two = time.perf_counter() - t0
+    return 2.0 * one / two
+
+
 def timed_subprocess(code: str, repeat: int) -> list[float]:
     """Wall time of fresh interpreters running ``code`` (process start + imports + code)."""
     times = []
@@ -108,8 +129,10 @@ def main() -> int:
               f"(load average {os.getloadavg()[0]:.1f} on {os.cpu_count()} CPUs); cores obtained "
               f"sum(CPU)/wall = {sum(cpu) / wall:.2f}")
     ratio = results[1][0] / results[2][0]
-    print(f"  throughput ratio 2 workers / 1 worker: {ratio:.2f}  (target >= 1.8; CPU-bound cases cannot scale "
-          f"past the idle cores: other load on the machine shows as case wall time >> CPU time)")
+    ceiling = machine_parallel_speedup()
+    print(f"  throughput ratio 2 workers / 1 worker: {ratio:.2f}  (target >= 1.8)")
+    print(f"  machine ceiling now: 2 processes of a pure-Python loop run {ceiling:.2f}x as fast as 1 "
+          f"(2.00 on two free cores); campaign ratio / ceiling = {ratio / ceiling:.2f}")
 
     print("per-run overhead outside physics:")
     start = timed_subprocess("import wholebody.scenario.runner", args.repeat)
