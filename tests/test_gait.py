@@ -6,12 +6,7 @@ import pytest
 from wholebody.exceptions import ParameterError
 from wholebody.gait import com_reference, plan_footsteps, reference_residual, zmp_reference
 from wholebody.lipm import discretize
-from wholebody.params import RobotParams, load_robot_params
-
-
-@pytest.fixture(scope="module")
-def lipm():
-    return discretize(load_robot_params("paper"))
+from wholebody.params import RobotParams
 
 
 def test_plan_geometry():

@@ -7,22 +7,10 @@ import pytest
 from scipy.signal import dlsim
 
 from wholebody.exceptions import ParameterError
-from wholebody.lipm import discretize
-from wholebody.params import load_robot_params
 from wholebody.synthesis.hinf import (OUTPUTS, frequency_response_norm, hinf_norm, output_matrices,
                                       synthesize_hinf)
 
 PAPER_KINF = {1: [1.0736, 71.0503], 2: [1.3368, 13.5841], 3: [1.0656, 1.2533], 4: [2.5021, 0.6655]}
-
-
-@pytest.fixture(scope="module")
-def params():
-    return load_robot_params("paper")
-
-
-@pytest.fixture(scope="module")
-def lipm(params):
-    return discretize(params)
 
 
 @pytest.fixture(scope="module")

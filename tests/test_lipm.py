@@ -6,12 +6,7 @@ import pytest
 from wholebody.exceptions import ParameterError
 from wholebody.lipm import (closed_form, dcm, discretize, is_schur, simulate_error,
                             simulate_tracking)
-from wholebody.params import RobotParams, load_robot_params
-
-
-@pytest.fixture(scope="module")
-def lipm():
-    return discretize(load_robot_params("paper"))
+from wholebody.params import RobotParams
 
 
 def test_continuous_matrices_eq3(lipm):

@@ -8,14 +8,8 @@ import pytest
 
 from wholebody.cli import main
 from wholebody.lipm import discretize, simulate_error, zmp_error_response
-from wholebody.params import load_robot_params
 from wholebody.reproduce import random_force, reproduce, summary_dict, table_disturbances
 from wholebody.synthesis import synthesize_robust
-
-
-@pytest.fixture(scope="module")
-def params():
-    return load_robot_params("paper")
 
 
 @pytest.fixture(scope="module")

@@ -11,22 +11,12 @@ from scipy.optimize import minimize
 
 from wholebody.exceptions import CertificateError, InfeasibleError, ParameterError
 from wholebody.lipm import discretize
-from wholebody.params import RobotParams, load_robot_params
+from wholebody.params import RobotParams
 from wholebody.synthesis import (bisect_max_gamma, certify, energy_to_peak_gain, feasible_gain,
                                  gamma_certified, max_gamma, synthesize_robust)
 
 PAPER_KX = [1.3457, 0.3587]
 PAPER_KY = [1.5891, 0.4236]
-
-
-@pytest.fixture(scope="module")
-def params():
-    return load_robot_params("paper")
-
-
-@pytest.fixture(scope="module")
-def lipm(params):
-    return discretize(params)
 
 
 def impulse_gain(K, lipm, n=20000):
