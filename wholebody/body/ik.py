@@ -12,6 +12,7 @@ PlaCo orders joints like pinocchio here, but configurations are still exchanged 
 
 from __future__ import annotations
 
+import weakref
 from typing import TYPE_CHECKING, Any
 
 import numpy as np
@@ -31,6 +32,23 @@ def _placo() -> Any:
     return placo
 
 
+_FREE_WRAPPERS: dict[str, list[Any]] = {}
+"""PlaCo robot wrappers no live :class:`WholeBodyIK` owns, by URDF path. Loading the URDF is
+what building an IK costs (~0.6 s); a process running many scenarios reuses the wrappers."""
+
+
+def _acquire_wrapper(urdf_path: str) -> Any:
+    free = _FREE_WRAPPERS.get(urdf_path)
+    if free:
+        return free.pop()
+    placo = _placo()
+    return placo.RobotWrapper(urdf_path, placo.Flags.ignore_collisions)
+
+
+def _release_wrapper(urdf_path: str, robot: Any) -> None:
+    _FREE_WRAPPERS.setdefault(urdf_path, []).append(robot)
+
+
 class WholeBodyIK:
     """PlaCo KinematicsSolver with CoM, sole and trunk-orientation tasks.
 
@@ -44,7 +62,14 @@ class WholeBodyIK:
                  com_weight: float = 100.0, trunk_weight: float = 1.0, posture_weight: float = 1e-3) -> None:
         placo = _placo()
         self.model = model
-        self.robot = placo.RobotWrapper(str(placo_urdf_path(model.assets)), placo.Flags.ignore_collisions)
+        urdf_path = str(placo_urdf_path(model.assets))
+        # Exclusive use of a wrapper while this IK lives; its whole state is reset below
+        # (q by set_configuration, velocities and accelerations here), so a reused wrapper
+        # gives the same numbers as a fresh one.
+        self.robot = _acquire_wrapper(urdf_path)
+        weakref.finalize(self, _release_wrapper, urdf_path, self.robot)
+        self.robot.state.qd = np.zeros_like(np.asarray(self.robot.state.qd, dtype=float))
+        self.robot.state.qdd = np.zeros_like(np.asarray(self.robot.state.qdd, dtype=float))
         placo_names = list(self.robot.joint_names())
         if sorted(placo_names) != sorted(model.joint_names):
             raise RobotModelError("PlaCo and pinocchio see different joints")
