@@ -24,7 +24,6 @@ import subprocess
 import sys
 import tempfile
 import time
-from pathlib import Path
 
 from wholebody.campaign.case import expand
 from wholebody.campaign.executor import run_cases, store_for

@@ -4,7 +4,7 @@ feet from pinocchio. Every channel of the contract, at 1 ms."""
 
 from __future__ import annotations
 
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 from typing import Any
 
 import numpy as np

@@ -179,7 +179,6 @@ def _listening_addresses(port: int) -> set[str]:
 
 
 def test_live_replay_serves_on_localhost_only(replay):
-    import os
     import signal
     import sys
     import urllib.request

@@ -20,8 +20,6 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any, Callable, Iterable
 
-import numpy as np
-
 from .exceptions import ParameterError
 
 LIBRARY_DIR = Path(__file__).resolve().parent.parent / "scripts" / "scenarios"
@@ -178,7 +176,7 @@ def _lipm_section(page: _Page, out_dir: Path, options: ReportOptions) -> None:
         rows.append([axis, f"{a['gamma_certified']:.1f}", f"{wc['1gamma']:.4f}", f"{wc['2gamma']:.4f}",
                      f"{rnd['1gamma']:.4f}", f"{frac['2gamma']:.2f}", str(a["random_n_seeds"])])
     page.table(["axis", "gamma certified", "worst case 1 gamma: peak / sigma", "worst case 2 gamma: peak / sigma",
-                f"random forces at gamma: max peak / sigma", "random at 2 gamma: fraction > sigma", "seeds"], rows)
+                "random forces at gamma: max peak / sigma", "random at 2 gamma: fraction > sigma", "seeds"], rows)
     for axis in ("x", "y"):
         a = s["axes"][axis]
         tables = a.get("tables") or {"": a.get("table", [])}

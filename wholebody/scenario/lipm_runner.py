@@ -27,7 +27,6 @@ Verdicts, per axis with the ZMP error z = mu - u = K e of (14):
 
 from __future__ import annotations
 
-import math
 import time
 from functools import lru_cache
 from typing import Any

@@ -20,7 +20,6 @@ once per process, the half-sitting posture is placed on the floor, PyBullet step
 
 from __future__ import annotations
 
-import math
 import time
 from dataclasses import dataclass
 from typing import Any
@@ -29,7 +28,7 @@ import numpy as np
 
 from ..control.interface import BodyTargets, ControllerContext, MeasuredState
 from ..control.registry import make_controller
-from ..disturbances import (HalfSineProfile, Push, RectangleProfile, SampledProfile, energy_l2, impulse_ns,
+from ..disturbances import (HalfSineProfile, Push, RectangleProfile, SampledProfile,
                             lipm_equivalent_scale, sample_profile, unit_shape_energy)
 from ..exceptions import ScenarioError
 from ..params import RobotParams

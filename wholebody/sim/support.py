@@ -16,7 +16,7 @@ import math
 
 import numpy as np
 
-from ..gait.support_region import convex_hull, signed_margin
+from ..gait.support_region import convex_hull, signed_margin  # noqa: F401 (signed_margin re-exported)
 
 EDGE_TOLERANCE_M = 1e-4
 """A measured ZMP closer than this to the support boundary (or outside) has reached the edge."""

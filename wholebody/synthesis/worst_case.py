@@ -16,7 +16,7 @@ import math
 import numpy as np
 
 from ..exceptions import ParameterError
-from ..lipm import DiscreteLipm, as_gain
+from ..lipm import DiscreteLipm
 from .certificate import certify, require_stable
 
 MAX_SAMPLES = 10_000_000
