@@ -10,7 +10,6 @@ from pathlib import Path
 import pytest
 
 from wholebody.scenario.loader import load_scenario
-from wholebody.scenario.schema import scenario_to_dict, validate_scenario
 
 ROOT = Path(__file__).resolve().parents[1]
 LIBRARY = sorted((ROOT / "scripts" / "scenarios").glob("*.yaml"))
@@ -82,20 +81,10 @@ def test_worst_case_pushes_fit_in_their_runs():
 
 
 def shortened(scenario, duration_s: float = 0.6):
-    """The same scenario cut to ``duration_s`` (pushes moved to 0.3 s, walks to 1 step)."""
-    data = scenario_to_dict(scenario)
-    if data["duration_s"] <= duration_s:
-        return scenario
-    data["duration_s"] = duration_s
-    for push in data.get("pushes", []):
-        push["start_s"] = min(push["start_s"], 0.3)
-        if "duration_s" in push:
-            push["duration_s"] = min(push["duration_s"], 0.1)
-    if data.get("gait", {}).get("type") == "walk":
-        data["gait"].update(n_steps=1, start_s=0.1)
-        step = data["gait"].get("step_duration_s", 0.8)
-        data["duration_s"] = 0.1 + 2 * step
-    return validate_scenario(data)
+    """The same scenario cut to ``duration_s`` (the report's cut: pushes moved to 0.3 s, walks to 1 step)."""
+    from wholebody.report import shorten
+
+    return shorten(scenario, duration_s)
 
 
 RUNNABLE = [p for p in LIBRARY] + [DEFAULT]
