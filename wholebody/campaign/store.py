@@ -147,18 +147,24 @@ class ResultStore:
             row[key] = value
         return row
 
-    def append(self, rows: list[dict[str, Any]]) -> Path | None:
-        """Write ``rows`` as one new part file, atomically. Returns its path (None if no rows)."""
-        if not rows:
-            return None
-        pa, pq = _pa()
-        table = self._to_table(rows)
+    def _write_part(self, table: Any) -> Path:
+        """Write ``table`` as a new, uniquely named part file; atomic (readers see the whole
+        part or none of it, a kill mid-write leaves only a hidden temporary)."""
+        _, pq = _pa()
         self.path.mkdir(parents=True, exist_ok=True)
         name = f"part-{_dt.datetime.now(_dt.timezone.utc).strftime('%Y%m%dT%H%M%S%f')}-{os.getpid()}-{next(_SEQ):06d}.parquet"
         final = self.path / name
         tmp = self.path / f".{name}.tmp"
         pq.write_table(table, tmp)
-        os.replace(tmp, final)  # atomic: readers see the whole part or none of it
+        os.replace(tmp, final)
+        return final
+
+    def append(self, rows: list[dict[str, Any]]) -> Path | None:
+        """Write ``rows`` as one new part file, atomically. Returns its path (None if no rows)."""
+        if not rows:
+            return None
+        table = self._to_table(rows)
+        final = self._write_part(table)
         self._tables[final] = table
         self.appended_since_compact += 1
         return final
@@ -228,17 +234,11 @@ class ResultStore:
 
     def compact(self) -> Path | None:
         """Merge every part into one (written first, then the merged parts are removed)."""
-        _, pq = _pa()
         parts = self.parts()
         if len(parts) <= 1:
             return parts[0] if parts else None
         table = self.read(parts)
-        self.path.mkdir(parents=True, exist_ok=True)
-        name = f"part-{_dt.datetime.now(_dt.timezone.utc).strftime('%Y%m%dT%H%M%S%f')}-{os.getpid()}-{next(_SEQ):06d}.parquet"
-        final = self.path / name
-        tmp = self.path / f".{name}.tmp"
-        pq.write_table(table, tmp)
-        os.replace(tmp, final)
+        final = self._write_part(table)
         for p in parts:
             p.unlink(missing_ok=True)
             self._tables.pop(p, None)
