@@ -4,7 +4,9 @@ axis and shape, in units of gamma_certified of the robust controller on that axi
 
 For each (controller, axis, shape) a bisection on E (the scenario's ``energy_gamma``) finds the
 largest E whose standing run keeps ``zmp_left_support`` false (the measured ZMP never reaches the
-edge of the support polygon). Shapes: ``worst_case`` (eq. (16) for the robust K), ``rectangle``
+edge of the support polygon) and does not fall, over the push and ``--settle`` seconds after it
+(a robot whose ZMP is still inside when a short run ends may fall a second later).
+``--criterion survived`` bisects on "no fall" alone (the survival limits of docs/closed_loop.md). Shapes: ``worst_case`` (eq. (16) for the robust K), ``rectangle``
 and ``half_sine`` of ``--duration`` seconds (0.1 s), pushes at the CoM in +x / +y.
 Next to each full-body value: the LIPM-only value of the same controller and shape (E at which
 the linear model (7) reaches |z| = sigma), and the controller's own gamma_certified / gamma_robust.
@@ -27,23 +29,24 @@ START_S = 0.3
 
 
 def _inside(args: tuple) -> tuple:
-    """One run: (controller, axis, shape, E, duration) -> (key, E, inside, fell, peak/sigma)."""
-    controller, axis, shape, E, duration, options = args
+    """One run -> (key, E, passed, fell, peak/sigma); ``passed`` per ``criterion`` (see main)."""
+    controller, axis, shape, E, duration, options, settle_s, criterion = args
     from wholebody.scenario.runner import run_scenario
     from wholebody.scenario.schema import Scenario
 
     push = {"start_s": START_S, "axis": axis, "energy_gamma": float(E), "profile": shape}
-    run_s = 1.5
     if shape != "worst_case":
         push["duration_s"] = duration
+        run_s = START_S + duration + settle_s
     else:
-        run_s = START_S + 3.2 + 1.5  # the worst case lasts ~3.1 s (its end is the predicted peak), then 1.5 s
+        run_s = START_S + 3.2 + settle_s  # the worst case lasts ~3.1 s (its end is the predicted peak)
     sc = Scenario.model_validate({"robot": "talos", "controller": controller, "duration_s": run_s,
                                   "gait": {"type": "stand"}, "pushes": [push]})
     s = run_scenario(sc, controller_options=options or None).summary
     z = s["zmp"][axis]
-    return (controller, axis, shape), float(E), not s["zmp_left_support"], bool(s["fell"]), \
-        z["peak_error_m"] / z["sigma_m"]
+    # a run that falls later counts as leaving: the ZMP of a falling robot leaves the polygon
+    passed = not s["fell"] if criterion == "survived" else not (s["zmp_left_support"] or s["fell"])
+    return (controller, axis, shape), float(E), passed, bool(s["fell"]), z["peak_error_m"] / z["sigma_m"]
 
 
 def lipm_admissible(controller: str, axis: str, shape: str, duration: float) -> float:
@@ -85,6 +88,10 @@ def main() -> None:
     ap.add_argument("--iterations", type=int, default=6)
     ap.add_argument("--bracket", help="lo,hi initial bracket of E for every shape (default per shape)")
     ap.add_argument("--options", default="{}", help="controller options as JSON (inner-loop gains), not for rigid")
+    ap.add_argument("--settle", type=float, default=4.0,
+                    help="seconds simulated after the push ends (a later fall counts as leaving)")
+    ap.add_argument("--criterion", choices=("inside", "survived"), default="inside",
+                    help="inside: ZMP strictly inside and no fall; survived: no fall")
     ap.add_argument("--jobs", type=int, default=2)
     ap.add_argument("--md", help="write the Markdown table here")
     ap.add_argument("--json", help="write the raw results here")
@@ -101,11 +108,12 @@ def main() -> None:
     with ProcessPoolExecutor(a.jobs) as pool:
         # check the bracket ends first, then bisect (geometric midpoints)
         opts = json.loads(a.options)
-        tasks = [(k[0], k[1], k[2], E, a.duration, opts if k[0] != "rigid" else {}) for k in keys for E in (lo[k], hi[k])]
+        tasks = [(k[0], k[1], k[2], E, a.duration, opts if k[0] != "rigid" else {}, a.settle, a.criterion)
+                 for k in keys for E in (lo[k], hi[k])]
         ends = {}
         for key, E, inside, fell, peak in pool.map(_inside, tasks):
             log.append((key, E, inside, fell, peak))
-            print("run", *key, f"E={E:.4f}", "inside" if inside else "outside", "fell" if fell else "",
+            print("run", *key, f"E={E:.4f}", "pass" if inside else "fail", "fell" if fell else "",
                   f"peak/sigma={peak:.3f}", flush=True)
             ends[(key, E)] = inside
         open_keys = []
@@ -118,11 +126,11 @@ def main() -> None:
             else:
                 open_keys.append(k)
         for it in range(a.iterations):
-            tasks = [(k[0], k[1], k[2], math.sqrt(lo[k] * hi[k]), a.duration, opts if k[0] != "rigid" else {})
-                     for k in open_keys]
+            tasks = [(k[0], k[1], k[2], math.sqrt(lo[k] * hi[k]), a.duration, opts if k[0] != "rigid" else {},
+                      a.settle, a.criterion) for k in open_keys]
             for key, E, inside, fell, peak in pool.map(_inside, tasks):
                 log.append((key, E, inside, fell, peak))
-                print("run", *key, f"E={E:.4f}", "inside" if inside else "outside", "fell" if fell else "",
+                print("run", *key, f"E={E:.4f}", "pass" if inside else "fail", "fell" if fell else "",
                       f"peak/sigma={peak:.3f}", flush=True)
                 if inside:
                     lo[key] = E
@@ -141,7 +149,8 @@ def main() -> None:
         rows.append({"controller": c, "axis": ax, "shape": sh, "inside_E_lo": lo[k], "outside_E_hi": hi[k],
                      "lipm_E": lipm_admissible(c, ax, sh, a.duration), "gamma_certified_over_robust": g_own,
                      "gamma_robust": g_rob})
-    lines = ["| controller | axis | shape | full body: largest E inside [gamma] | first E outside | LIPM: E at sigma | "
+    word = "survived" if a.criterion == "survived" else "inside"
+    lines = [f"| controller | axis | shape | full body: largest E {word} [gamma] | first E failing | LIPM: E at sigma | "
              "own gamma_certified / gamma_robust |", "|---|---|---|---|---|---|---|"]
     for r in rows:
         lines.append(f"| {r['controller']} | {r['axis']} | {r['shape']} | {r['inside_E_lo']:.3f} | {r['outside_E_hi']:.3f} "

@@ -80,19 +80,26 @@ def test_short_rectangles_discriminate():
     assert not robust["zmp_left_support"] and not robust["fell"]
 
 
-def test_tuning_b_lateral_rectangle_three_times_rigid():
-    # y, 0.1 s rectangles at the CoM: the rigid posture leaves at 130 N (its limit is 124-127 N);
-    # the robust controller with inner-loop tuning B keeps the ZMP inside at 3x that, 390 N
-    def rect_y(controller: str, force_n: float, **options):
-        sc = Scenario.model_validate({"robot": "talos", "controller": controller, "duration_s": 0.9,
-                                      "gait": {"type": "stand"},
-                                      "pushes": [{"start_s": 0.1, "duration_s": 0.1, "force_n": [0.0, force_n, 0.0],
-                                                  "profile": "rectangle"}]})
-        return run_scenario(sc, controller_options=options or None).summary
+def _rect_axis(controller: str, axis: str, force_n: float, duration_s: float = 0.9):
+    force = [force_n, 0.0, 0.0] if axis == "x" else [0.0, force_n, 0.0]
+    return _run(controller, duration_s, [{"start_s": 0.1, "duration_s": 0.1, "force_n": force,
+                                          "profile": "rectangle"}]).summary
 
-    assert rect_y("rigid", 130.0)["zmp_left_support"]
-    b = rect_y("robust", 390.0, observer_cutoff_hz=160.0, k_z_per_s=3.0)
-    assert not b["zmp_left_support"] and not b["fell"]
+
+@pytest.mark.parametrize("axis", ["x", "y"])
+def test_commanded_zmp_is_realised_within_2_mm_during_100_n_rectangles(axis):
+    # the ZMP servo k_zmp removes the servo-lag error: 1.5-1.7 mm RMS at 100 N (4.05 mm without it)
+    s = _rect_axis("robust", axis, 100.0)
+    assert not s["zmp_left_support"] and not s["fell"]
+    assert s["zmp"][axis]["commanded_vs_measured_rms_pushes_m"] <= 2e-3
+
+
+def test_lateral_rectangle_three_times_rigid():
+    # y, 0.1 s rectangles at the CoM: the rigid posture leaves at 130 N (its limit is 124-127 N);
+    # the robust controller keeps the ZMP inside at 3x that, 390 N, and does not fall afterwards
+    assert _rect_axis("rigid", "y", 130.0)["zmp_left_support"]
+    robust = _rect_axis("robust", "y", 390.0, duration_s=3.0)
+    assert not robust["zmp_left_support"] and not robust["fell"]
 
 
 def test_walk_with_lateral_push_continues():

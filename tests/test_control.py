@@ -127,6 +127,23 @@ def test_inner_loop_observer_recovers_a_constant_force():
     assert np.sum(err0[500:600] ** 2) > 2.0 * np.sum(err[500:600] ** 2)
 
 
+def test_zmp_servo_removes_the_servo_lag_error():
+    # a 0.1 s, 100 N rectangle on the simplified body, whose position servo lags the commanded
+    # CoM: after the onset sample (the f/(m omega0^2) jump no causal loop can avoid) the
+    # observer alone leaves a 15 mm error; the ZMP servo k_zmp = 32 cuts it below 3 mm
+    params = TALOS_LIKE
+    force = np.zeros((1500, 2))
+    force[500:600, 0] = 100.0
+
+    def late_error(k_zmp: float) -> float:
+        P, U, _ = _closed_loop(force, params, InnerLoopGains(k_zmp=k_zmp))
+        return float(np.abs(P[505:600, 0] - U[505:600, 0]).max())
+
+    off, on = late_error(0.0), late_error(32.0)
+    assert off > 0.012
+    assert on < 3e-3 and on < 0.25 * off
+
+
 def test_inner_loop_with_robust_gain_respects_the_bound_on_the_simplified_body():
     from wholebody.synthesis import synthesize_robust, worst_case_disturbance
 
@@ -148,6 +165,30 @@ def test_inner_loop_gains_validated():
         InnerLoopGains(k_z_per_s=-1.0)
     with pytest.raises(ParameterError, match="guard"):
         InnerLoopGains(guard="maybe")
+    with pytest.raises(ParameterError, match="k_zmp"):
+        InnerLoopGains(k_zmp=float("nan"))
+    with pytest.raises(ParameterError, match="capture_margin_m"):
+        InnerLoopGains(capture_margin_m=0.02)
+
+
+def test_capture_margin_is_used_only_once_the_dcm_has_left_the_clamp_region():
+    params = TALOS_LIKE
+    loop = ZmpInnerLoop(InnerLoopGains(support_margin_m=0.01, capture_margin_m=0.003),
+                        params.mass_kg, params.omega0, params.dt_s)
+    loop.reset(np.zeros(2), np.zeros(2))
+    far = np.array([0.5, 0.0])  # u far outside the +-0.1 m square: saturated
+    out = loop.step(far, np.zeros(2), np.zeros(2), np.zeros(2), SQUARE)
+    assert out.saturated and not out.capturing
+    assert out.zmp_cmd_in_world_m[0] == pytest.approx(0.09, abs=1e-9)
+    # DCM at 0.095 m (c = 0.05, c_dot = 0.045 omega0): beyond the 0.09 clamp, the ankles need more foot
+    c, cd = np.array([0.05, 0.0]), np.array([0.045 * params.omega0, 0.0])
+    out = loop.step(far, np.zeros(2), c, cd, SQUARE)
+    assert out.saturated and out.capturing
+    assert out.zmp_cmd_in_world_m[0] == pytest.approx(0.097, abs=1e-9)
+    # off: the clamp stays at support_margin_m whatever the DCM
+    off = ZmpInnerLoop(InnerLoopGains(capture_margin_m=None), params.mass_kg, params.omega0, params.dt_s)
+    off.reset(np.zeros(2), np.zeros(2))
+    assert off.step(far, np.zeros(2), c, cd, SQUARE).zmp_cmd_in_world_m[0] == pytest.approx(0.09, abs=1e-9)
 
 
 def test_capture_guard_stops_yielding_once_the_dcm_leaves_the_guard_region():

@@ -11,12 +11,21 @@ force, estimated from the measured momentum:
   This is (1) solved for f with the measured ZMP and CoM. (An observer built from the
   *commanded* CoM and the model ZMP is unstable on the simulated robot: a lightly damped
   contact mode near 15 Hz sits between commanded CoM and measured ZMP.)
-* commanded CoM: the LIPM (1) driven by u and f_hat,
-      cdd_cmd = omega0^2 (c_cmd - u) + f_hat / m,
+* commanded CoM: the LIPM (1) driven by u and f_hat, plus a ZMP servo on the commanded
+  acceleration,
+      cdd_cmd = omega0^2 (c_cmd - u) + f_hat / m + k_zmp omega0^2 (p_meas - u),
   integrated at T, plus a ZMP damping velocity
       c_cmd_dot = cd_cmd + k_z (p_meas - u)
   that moves the CoM toward the side where the measured ZMP is in excess (``k_z_per_s``).
-* u is clamped to the support polygon shrunk by ``support_margin_m`` before use.
+  The servo term (``k_zmp``, dimensionless) corrects what the observer cannot see: the joint
+  servos realise only part of the commanded CoM acceleration (PyBullet's position motors lag
+  by dt / positionGain = 10 ms), and by (1) every 0.1 m/s^2 missing is 9 mm of ZMP error.
+  If the body realised cdd_cmd exactly, p_meas - u would be the LIPM's residual divided by
+  (1 + k_zmp).
+* u is clamped to the support polygon shrunk by ``support_margin_m`` before use; once u is
+  saturated and the measured DCM xi = c + c_dot / omega0 has left that shrunk polygon (the
+  ankles can no longer capture within it), u may use the foot up to ``capture_margin_m`` from
+  the edge: the rest of the foot is spent only when the alternative is a fall.
 
 Per axis the loop is the same; everything here is vectorised over (x, y). Pure numpy.
 """
@@ -43,12 +52,19 @@ class InnerLoopGains:
     Attributes:
         observer_cutoff_hz: cut-off of the first-order low-pass on the force observer [Hz].
         k_z_per_s: ZMP damping gain k_z [1/s].
+        k_zmp: ZMP servo gain on the commanded CoM acceleration (dimensionless; 0 = off).
         support_margin_m: u is clamped to the support polygon shrunk by this [m].
+        capture_margin_m: margin of the clamp once the measured DCM has left the shrunk
+            polygon [m]; ``None`` keeps ``support_margin_m`` always.
+        guard, guard_trigger, guard_margin_m, guard_return_rate_per_s, guard_hold_s: the
+            optional capture guards (off by default, see docs/closed_loop.md "Falls").
     """
 
     observer_cutoff_hz: float = 40.0
     k_z_per_s: float = 2.0
+    k_zmp: float = 32.0
     support_margin_m: float = 0.01
+    capture_margin_m: float | None = 0.003
     guard: str = "none"
     guard_trigger: str = "dcm"
     guard_margin_m: float = 0.05
@@ -62,8 +78,13 @@ class InnerLoopGains:
                 raise ParameterError(name, f"must be a finite positive number, got {v!r}")
         if self.guard not in GUARDS:
             raise ParameterError("guard", f"must be one of {', '.join(GUARDS)}, got {self.guard!r}")
-        if not math.isfinite(self.k_z_per_s) or self.k_z_per_s < 0:
-            raise ParameterError("k_z_per_s", f"must be finite and >= 0, got {self.k_z_per_s!r}")
+        for name in ("k_z_per_s", "k_zmp"):
+            v = getattr(self, name)
+            if not math.isfinite(v) or v < 0:
+                raise ParameterError(name, f"must be finite and >= 0, got {v!r}")
+        if self.capture_margin_m is not None and not (0.0 <= self.capture_margin_m <= self.support_margin_m):
+            raise ParameterError("capture_margin_m", f"must lie in [0, support_margin_m = {self.support_margin_m}], "
+                                                     f"got {self.capture_margin_m!r}")
 
 
 @dataclass(frozen=True)
@@ -77,6 +98,7 @@ class InnerLoopOutput:
         force_hat_in_world_n: observed horizontal external force f_hat [N].
         saturated: True if u had to be clamped into the shrunk support polygon.
         guard_active: True while the capture guard has stopped yielding.
+        capturing: True while u uses the capture margin (DCM outside the shrunk polygon).
     """
 
     com_cmd_in_world_m: np.ndarray
@@ -85,6 +107,7 @@ class InnerLoopOutput:
     force_hat_in_world_n: np.ndarray
     saturated: bool
     guard_active: bool = False
+    capturing: bool = False
 
 
 class ZmpInnerLoop:
@@ -105,8 +128,7 @@ class ZmpInnerLoop:
         self._guard_until_s = -math.inf
         self._time_s = 0.0
         self.reference_com_m: np.ndarray | None = None
-        self._hull_key: bytes | None = None
-        self._hull_shrunk: np.ndarray | None = None
+        self._hulls: dict[tuple[bytes, float], np.ndarray] = {}
 
     def reset(self, com_in_world_m: np.ndarray, com_vel_in_world_mps: np.ndarray) -> None:
         """Start from the measured CoM state, zero force estimate."""
@@ -117,24 +139,24 @@ class ZmpInnerLoop:
         self._guard_until_s = -math.inf
         self._time_s = 0.0
 
-    def shrunk_support(self, support_polygon_m: np.ndarray) -> np.ndarray:
-        """The support polygon shrunk by the margin (cached while the polygon is unchanged)."""
+    def _shrunk(self, support_polygon_m: np.ndarray, margin_m: float) -> np.ndarray:
+        """The support polygon shrunk by ``margin_m`` (cached while the polygon is unchanged)."""
         v = np.asarray(support_polygon_m, dtype=float)
-        key = np.round(v[np.isfinite(v).all(axis=-1)], 6).tobytes()
-        if key != self._hull_key:
-            self._hull_shrunk = polygon.shrink(polygon.clean_vertices(v), self.gains.support_margin_m)
-            self._hull_key = key
-        assert self._hull_shrunk is not None
-        return self._hull_shrunk
+        key = (np.round(v[np.isfinite(v).all(axis=-1)], 6).tobytes(), float(margin_m))
+        hull = self._hulls.get(key)
+        if hull is None:
+            if len(self._hulls) > 64:  # a walk visits a handful of polygons; bound the cache anyway
+                self._hulls.clear()
+            hull = self._hulls[key] = polygon.shrink(polygon.clean_vertices(v), margin_m)
+        return hull
+
+    def shrunk_support(self, support_polygon_m: np.ndarray) -> np.ndarray:
+        """The support polygon shrunk by ``support_margin_m``: where u is clamped."""
+        return self._shrunk(support_polygon_m, self.gains.support_margin_m)
 
     def guard_region(self, support_polygon_m: np.ndarray) -> np.ndarray:
-        """The support polygon shrunk by ``guard_margin_m`` (cached like :meth:`shrunk_support`)."""
-        v = np.asarray(support_polygon_m, dtype=float)
-        key = np.round(v[np.isfinite(v).all(axis=-1)], 6).tobytes()
-        if key != getattr(self, "_guard_key", None):
-            self._guard_hull = polygon.shrink(polygon.clean_vertices(v), self.gains.guard_margin_m)
-            self._guard_key = key
-        return self._guard_hull
+        """The support polygon shrunk by ``guard_margin_m``."""
+        return self._shrunk(support_polygon_m, self.gains.guard_margin_m)
 
     def observe(self, zmp_meas_m: np.ndarray, com_meas_m: np.ndarray, com_vel_meas_mps: np.ndarray) -> np.ndarray:
         """Update and return f_hat from the measured ZMP and CoM state (momentum observer)."""
@@ -163,14 +185,20 @@ class ZmpInnerLoop:
         resists the push through the ground reaction, like the rigid posture).
         """
         hull = self.shrunk_support(support_polygon_m)
-        u, saturated = polygon.clamp(np.asarray(zmp_des_m, dtype=float)[:2], hull)
+        u_des = np.asarray(zmp_des_m, dtype=float)[:2]
+        u, saturated = polygon.clamp(u_des, hull)
+        # the measured DCM xi = c + c_dot/omega0: the point the ZMP must reach to stop the CoM
+        # if the force ended now
+        xi = np.asarray(com_meas_m, dtype=float)[:2] + np.asarray(com_vel_meas_mps, dtype=float)[:2] / self.omega0
+        capturing = (saturated and self.gains.capture_margin_m is not None
+                     and polygon.signed_margin(xi, hull) < 0.0)
+        if capturing:
+            u, _ = polygon.clamp(u_des, self._shrunk(support_polygon_m, self.gains.capture_margin_m))
         f_hat = self.observe(zmp_meas_m, com_meas_m, com_vel_meas_mps)
         p = np.asarray(zmp_meas_m, dtype=float)[:2]
         self._time_s += self.dt_s
-        # capture guard: the measured DCM xi = c + c_dot/omega0 is the point the ankles must reach
-        # to stop the CoM if the force ended now; once it leaves the support polygon shrunk by
-        # guard_margin_m, yielding (spending capture margin) stops for guard_hold_s
-        xi = np.asarray(com_meas_m, dtype=float)[:2] + np.asarray(com_vel_meas_mps, dtype=float)[:2] / self.omega0
+        # capture guard: once xi leaves the support polygon shrunk by guard_margin_m, yielding
+        # (spending capture margin) stops for guard_hold_s
         if self.gains.guard != "none":
             if self.gains.guard_trigger == "saturation":
                 trigger = saturated
@@ -195,7 +223,11 @@ class ZmpInnerLoop:
         else:
             f_used = f_hat if yield_to_force else np.zeros(2)
             cdd_cmd = self.omega0**2 * (self.c_cmd - u) + f_used / self.mass_kg
-            damping = self.gains.k_z_per_s * (p - u) if np.all(np.isfinite(p)) else np.zeros(2)
+            if np.all(np.isfinite(p)):  # no contact (both feet off the floor): LIPM alone
+                cdd_cmd = cdd_cmd + self.gains.k_zmp * self.omega0**2 * (p - u)
+                damping = self.gains.k_z_per_s * (p - u)
+            else:
+                damping = np.zeros(2)
             self.cd_cmd = self.cd_cmd + self.dt_s * cdd_cmd
             self.c_cmd = self.c_cmd + self.dt_s * (self.cd_cmd + damping)
         return InnerLoopOutput(
@@ -205,4 +237,5 @@ class ZmpInnerLoop:
             force_hat_in_world_n=f_hat,
             saturated=bool(saturated),
             guard_active=bool(guard),
+            capturing=bool(capturing),
         )
