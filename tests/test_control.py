@@ -213,6 +213,27 @@ def test_capture_guard_stops_yielding_once_the_dcm_leaves_the_guard_region():
     assert not out.guard_active
 
 
+def test_force_triggered_guard_engages_on_the_observed_force_alone():
+    params = TALOS_LIKE
+    gains = InnerLoopGains(guard="freeze", guard_trigger="force", guard_force_n=250.0, guard_hold_s=0.05)
+    loop = ZmpInnerLoop(gains, params.mass_kg, params.omega0, params.dt_s)
+    loop.reset(np.zeros(2), np.zeros(2))
+    zero = np.zeros(2)
+    # a ZMP offset p - c = 0.2 m reads as f_raw = m omega0^2 0.2 = 201 N: below the threshold
+    for _ in range(100):
+        out = loop.step(zero, np.array([0.2, 0.0]), zero, zero, SQUARE)
+    assert not out.guard_active and loop.f_hat[0] == pytest.approx(params.mass_kg * params.omega0**2 * 0.2, rel=1e-3)
+    # 0.3 m reads as 302 N: the guard engages once f_hat (40 Hz low-pass) passes 250 N
+    steps = 0
+    while not out.guard_active and steps < 50:
+        out = loop.step(zero, np.array([0.3, 0.0]), zero, zero, SQUARE)
+        steps += 1
+    assert out.guard_active and 1 <= steps <= 10
+    assert np.all(out.com_vel_cmd_in_world_mps == 0.0)  # freeze: the commanded CoM stops
+    with pytest.raises(ParameterError, match="guard_trigger"):
+        InnerLoopGains(guard_trigger="sometimes")
+
+
 def test_compare_cli_rejects_unknown_controllers_and_formats_rows():
     from wholebody.cli import main
     from wholebody.scenario.comparison import format_table, parse_controllers

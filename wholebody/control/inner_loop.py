@@ -43,6 +43,8 @@ from ..gait import support_region as polygon
 
 GUARDS = ("none", "stiffen", "freeze", "return")
 """Capture guards: what the inner loop does once the ankles cannot capture (see step)."""
+GUARD_TRIGGERS = ("dcm", "saturation", "force")
+"""What engages a guard: the DCM leaving the guard region, u saturated, |f_hat| > guard_force_n."""
 
 
 @dataclass(frozen=True)
@@ -70,12 +72,16 @@ class InnerLoopGains:
     guard_margin_m: float = 0.05
     guard_return_rate_per_s: float = 2.0
     guard_hold_s: float = 0.3
+    guard_force_n: float = 250.0
 
     def __post_init__(self) -> None:
-        for name in ("observer_cutoff_hz", "support_margin_m"):
+        for name in ("observer_cutoff_hz", "support_margin_m", "guard_force_n"):
             v = getattr(self, name)
             if not math.isfinite(v) or v <= 0:
                 raise ParameterError(name, f"must be a finite positive number, got {v!r}")
+        if self.guard_trigger not in GUARD_TRIGGERS:
+            raise ParameterError("guard_trigger", f"must be one of {', '.join(GUARD_TRIGGERS)}, "
+                                                  f"got {self.guard_trigger!r}")
         if self.guard not in GUARDS:
             raise ParameterError("guard", f"must be one of {', '.join(GUARDS)}, got {self.guard!r}")
         for name in ("k_z_per_s", "k_zmp"):
@@ -202,6 +208,8 @@ class ZmpInnerLoop:
         if self.gains.guard != "none":
             if self.gains.guard_trigger == "saturation":
                 trigger = saturated
+            elif self.gains.guard_trigger == "force":
+                trigger = float(np.hypot(*f_hat)) > self.gains.guard_force_n
             else:
                 trigger = polygon.signed_margin(xi, self.guard_region(support_polygon_m)) < 0.0
             if trigger:

@@ -28,7 +28,7 @@ from .interface import BodyTargets, ControllerContext, MeasuredState
 from .robust import design_gains
 
 OPTION_NAMES = ("observer_cutoff_hz", "k_z_per_s", "k_zmp", "capture_margin_m", "support_margin_m", "guard", "guard_trigger", "guard_margin_m", "guard_return_rate_per_s",
-                "guard_hold_s", "polygon")
+                "guard_hold_s", "guard_force_n", "polygon")
 
 
 class TrackingController:
