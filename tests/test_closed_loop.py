@@ -48,14 +48,22 @@ def test_robust_worst_case_0p9_gamma_y_is_held_to_the_bound():
     assert zy["commanded_vs_measured_rms_pushes_m"] <= 1e-3
 
 
-def test_robust_worst_case_2p5_gamma_reaches_the_edge():
+def test_robust_worst_case_2p5_gamma_reaches_the_edge_and_is_survived_by_a_capture_step():
     # the bound is not vacuous: at 2.5 gamma the ZMP error exceeds sigma and the measured ZMP is
-    # pressed against the clamp of u (support polygon shrunk by 1 cm), i.e. within ~1 cm of the edge
-    r = _run("robust", 3.4, [{"start_s": 0.1, "axis": "x", "energy_gamma": 2.5, "profile": "worst_case"}])
+    # pressed against the edge; the rigid posture tips and rocks back, the yielding controller
+    # would fall (docs/closed_loop.md "Falls") and steps forward instead
+    r = _run("robust", 4.5, [{"start_s": 0.1, "axis": "x", "energy_gamma": 2.5, "profile": "worst_case"}])
     s = r.summary
     assert s["zmp"]["x"]["peak_error_m"] > s["zmp"]["x"]["sigma_m"]
     assert s["min_support_margin_m"] < 0.011
     assert s["zmp"]["x"]["lipm_peak_error_m"] == pytest.approx(2.5 * s["zmp"]["x"]["sigma_m"], rel=1e-3)
+    assert not s["fell"]
+    assert _front_of_support_m(r) > 0.25  # a foot was put down ~0.2 m ahead
+
+
+def _front_of_support_m(r) -> float:
+    poly = r.timeseries["support_polygon_m"][-1]
+    return float(np.nanmax(poly[:, 0]))
 
 
 def test_robust_standing_still_is_quiet():
@@ -100,6 +108,16 @@ def test_lateral_rectangle_three_times_rigid():
     assert _rect_axis("rigid", "y", 130.0)["zmp_left_support"]
     robust = _rect_axis("robust", "y", 390.0, duration_s=3.0)
     assert not robust["zmp_left_support"] and not robust["fell"]
+
+
+def test_capture_step_survives_a_rectangle_that_topples_the_rigid_posture():
+    # 0.1 s, 450 N at the CoM in +x: beyond the LIPM ankle ceiling (373 N) and beyond what the
+    # rigid posture survives by pivoting on its toes (401 N)
+    push = [{"start_s": 0.3, "duration_s": 0.1, "force_n": [450.0, 0.0, 0.0], "profile": "rectangle"}]
+    assert _run("rigid", 3.0, push).summary["fell"]
+    r = _run("robust", 3.0, push)
+    assert not r.summary["fell"]
+    assert _front_of_support_m(r) > 0.25
 
 
 def test_walk_with_lateral_push_continues():

@@ -234,6 +234,16 @@ def test_force_triggered_guard_engages_on_the_observed_force_alone():
         InnerLoopGains(guard_trigger="sometimes")
 
 
+def test_capture_step_options_are_validated():
+    from wholebody.control.tracking_controller import TrackingController
+
+    with pytest.raises(ParameterError, match="capture_step_length_m"):
+        TrackingController("robust", capture_step_length_m=-0.2)
+    with pytest.raises(ParameterError, match="capture_step"):
+        TrackingController("robust", capture_step="yes")
+    assert TrackingController("robust", capture_step=False).capture_step is None
+
+
 def test_compare_cli_rejects_unknown_controllers_and_formats_rows():
     from wholebody.cli import main
     from wholebody.scenario.comparison import format_table, parse_controllers

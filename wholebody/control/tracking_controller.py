@@ -11,6 +11,11 @@ Per 1 ms step (:meth:`TrackingController.step`):
    external force, and the commanded CoM follows the LIPM under u and that force;
 4. the commanded CoM (at the reference height), the sole and trunk targets go to the IK.
 
+Standing, once the measured DCM reaches the front or back edge of the support polygon (past the
+LIPM ankle ceiling), a capture step is inserted into the reference
+(:mod:`wholebody.gait.capture_step`): the less loaded foot steps along the push, and at
+touch-down the reference settles at the measured DCM.
+
 The same class serves ``robust``, ``hinf1``..``hinf4`` and ``dcm``: only K differs
 (:mod:`.robust`). Pure numpy: no simulator import.
 """
@@ -27,8 +32,15 @@ from .inner_loop import InnerLoopGains, ZmpInnerLoop
 from .interface import BodyTargets, ControllerContext, MeasuredState
 from .robust import design_gains
 
-OPTION_NAMES = ("observer_cutoff_hz", "k_z_per_s", "k_zmp", "capture_margin_m", "support_margin_m", "guard", "guard_trigger", "guard_margin_m", "guard_return_rate_per_s",
-                "guard_hold_s", "guard_force_n", "polygon")
+STEP_OPTIONS = {"capture_step": True, "capture_step_length_m": 0.2, "capture_step_duration_s": 0.35,
+                "capture_step_height_m": 0.04, "capture_step_trigger_m": 0.003}
+"""Capture-step options and defaults (standing only; :mod:`wholebody.gait.capture_step`): once the
+measured DCM is within ``capture_step_trigger_m`` of the front or back edge of the support polygon
+(= the inner loop's capture margin: the ankles cannot hold it any more), the less loaded foot
+steps ``capture_step_length_m`` along the push in ``capture_step_duration_s``."""
+OPTION_NAMES = ("observer_cutoff_hz", "k_z_per_s", "k_zmp", "capture_margin_m", "support_margin_m", "guard",
+                "guard_trigger", "guard_margin_m", "guard_return_rate_per_s", "guard_hold_s", "guard_force_n",
+                "polygon") + tuple(STEP_OPTIONS)
 
 
 class TrackingController:
@@ -49,6 +61,14 @@ class TrackingController:
         self._polygon_mode = options.pop("polygon", None)
         if self._polygon_mode not in (None, "measured", "planned"):
             raise ParameterError("controller_options.polygon", "must be 'measured' or 'planned'")
+        self._step_options = {name: options.pop(name, default) for name, default in STEP_OPTIONS.items()}
+        if not isinstance(self._step_options["capture_step"], bool):
+            raise ParameterError("controller_options.capture_step", "must be true or false")
+        for name in ("capture_step_length_m", "capture_step_duration_s", "capture_step_height_m"):
+            v = self._step_options[name]
+            if not isinstance(v, (int, float)) or not np.isfinite(v) or v <= 0:
+                raise ParameterError(f"controller_options.{name}", f"must be a finite positive number, got {v!r}")
+        self.capture_step = None
         self._gains = InnerLoopGains(**options)
         self._reference: Any = None
         self._inner: ZmpInnerLoop | None = None
@@ -60,6 +80,7 @@ class TrackingController:
         self.design = design_gains(self.name, params)
         self.law = self.design.law
         self.dt_s = float(context.dt_s)
+        self._omega0 = float(params.omega0)
         self._reference = build_reference(context, state)
         if self._polygon_mode is None:
             self._polygon_mode = "planned"
@@ -76,6 +97,13 @@ class TrackingController:
         k = min(int(round(state.time_s / self.dt_s)), ref.n - 1)
         c = np.asarray(state.com_in_world_m, dtype=float)
         cd = np.asarray(state.com_vel_in_world_mps, dtype=float)
+        if self._step_options["capture_step"] and not ref.is_walking:
+            if self.capture_step is None:
+                ref = self._maybe_step(k, c, cd)
+            elif k == self.capture_step.touchdown_sample:
+                from ..gait.capture_step import settle_at
+
+                ref = self._reference = settle_at(ref, k, c[:2] + cd[:2] / self._omega0)
         x_hat = np.array([[c[0], cd[0]], [c[1], cd[1]]])
         phi = np.array([[ref.com_m[k, 0], ref.com_vel_mps[k, 0]], [ref.com_m[k, 1], ref.com_vel_mps[k, 1]]])
         u_des = self.law.zmp_command(ref.zmp_m[k], phi, x_hat)
@@ -88,6 +116,29 @@ class TrackingController:
             out = inner.step(u_des, state.zmp_in_world_m, c, cd, planned)
         self.last = out
         return self._targets(k, out.com_cmd_in_world_m, out.zmp_cmd_in_world_m)
+
+    def _maybe_step(self, k: int, c: np.ndarray, cd: np.ndarray):
+        """Insert a capture step once the measured DCM is within ``capture_step_trigger_m`` of the
+        front or back edge of the support polygon (the ankles alone cannot capture it)."""
+        from ..gait import support_region as polygon
+        from ..gait.capture_step import with_capture_step
+
+        ref, opt = self._reference, self._step_options
+        xi = c[:2] + cd[:2] / self._omega0
+        hull = polygon.clean_vertices(ref.support_polygon(k))
+        if polygon.signed_margin(xi, hull) >= opt["capture_step_trigger_m"]:
+            return ref
+        centre = hull.mean(axis=0)
+        half = 0.5 * np.ptp(hull, axis=0)
+        d = xi - centre
+        if abs(d[0]) / half[0] < abs(d[1]) / half[1]:
+            return ref  # leaving sideways: a lateral step would need the loaded foot (not done)
+        swing = "left" if d[1] < 0.0 else "right"  # the less loaded foot
+        start = ref.sole_position_m[swing][k]
+        landing = start[:2] + np.array([np.sign(d[0]) * opt["capture_step_length_m"], 0.0])
+        self._reference, self.capture_step = with_capture_step(
+            ref, k + 1, swing, landing, opt["capture_step_duration_s"], opt["capture_step_height_m"], self.dt_s)
+        return self._reference
 
     def _targets(self, k: int, com_xy: np.ndarray, zmp_cmd: np.ndarray | None) -> BodyTargets:
         ref = self._reference
