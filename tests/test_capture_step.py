@@ -44,13 +44,26 @@ def test_capture_step_moves_the_swing_foot_and_the_polygon():
         with_capture_step(ref, 500, "middle", np.zeros(2), 0.35, 0.04, 0.001)
 
 
-def test_settle_at_clamps_the_capture_point_into_the_new_support():
-    ref, _ = with_capture_step(_stand(), 500, "right", np.array([0.191, -0.085]), 0.35, 0.04, 0.001)
-    # a DCM inside the new double support: mu = phi = the DCM, zero velocity, a fixed point of (5)
-    settled = settle_at(ref, 850, np.array([0.15, 0.0]))
-    assert np.allclose(settled.zmp_m[850:], [0.15, 0.0]) and np.allclose(settled.com_m[850:], [0.15, 0.0])
-    assert np.all(settled.com_vel_mps[850:] == 0.0) and np.array_equal(settled.zmp_m[:850], ref.zmp_m[:850])
+def test_settle_at_starts_at_the_capture_point_and_recentres_as_the_lipm():
+    ctx = _context(4.0)
+    lipm = discretize(ctx.params)
+    ref, _ = with_capture_step(standing_reference(ctx, lipm), 500, "right", np.array([0.191, -0.085]),
+                               0.35, 0.04, 0.001)
+    w0 = ctx.params.omega0
+    settled = settle_at(ref, 850, np.array([0.15, 0.0]), w0, 0.001, recentre_s=1.5)
+    # starts at the DCM at rest, ends at rest between the feet
+    assert np.allclose(settled.com_m[850], [0.15, 0.0]) and np.all(settled.com_vel_mps[850] == 0.0)
+    goal = 0.5 * (np.array([-0.009, 0.085]) + np.array([0.191, -0.085]))
+    assert np.allclose(settled.com_m[2400:], goal) and np.allclose(settled.zmp_m[2400:], goal)
+    assert np.array_equal(settled.zmp_m[:850], ref.zmp_m[:850])
+    # phi is the LIPM's for mu: the discrete (5) residual is the quintic's discretisation error
+    x = np.stack([settled.com_m[850:], settled.com_vel_mps[850:]], axis=-1)  # (n, 2 axes, 2)
+    A, B = lipm.A_d, lipm.B_ud.reshape(2)
+    pred = np.einsum("ij,naj->nai", A, x[:-1]) + B[None, None, :] * settled.zmp_m[850:][:, :, None]
+    assert np.abs(pred - x[1:]).max() < 1e-6
+    # mu stays inside the double support
+    hull = sr.clean_vertices(ref.support_polygon(900))
+    assert min(sr.signed_margin(settled.zmp_m[i], hull) for i in range(850, 2400, 50)) > 0.02
     # a DCM beyond the new toe: clamped 3 cm inside the hull
-    far = settle_at(ref, 850, np.array([0.5, 0.0]))
-    hull = sr.clean_vertices(ref.support_polygon(850))
-    assert sr.signed_margin(far.zmp_m[900], hull) == pytest.approx(0.03, abs=1e-9)
+    far = settle_at(ref, 850, np.array([0.5, 0.0]), w0, 0.001)
+    assert sr.signed_margin(far.com_m[850], hull) == pytest.approx(0.03, abs=1e-9)

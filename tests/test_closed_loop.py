@@ -58,12 +58,13 @@ def test_robust_worst_case_2p5_gamma_reaches_the_edge_and_is_survived_by_a_captu
     assert s["min_support_margin_m"] < 0.011
     assert s["zmp"]["x"]["lipm_peak_error_m"] == pytest.approx(2.5 * s["zmp"]["x"]["sigma_m"], rel=1e-3)
     assert not s["fell"]
-    assert _front_of_support_m(r) > 0.25  # a foot was put down ~0.2 m ahead
+    assert _front_of_support_m(r) > 0.2  # a foot was put down 0.1-0.3 m ahead
 
 
 def _front_of_support_m(r) -> float:
-    poly = r.timeseries["support_polygon_m"][-1]
-    return float(np.nanmax(poly[:, 0]))
+    # the measured contact polygon over the last 0.5 s (after a step the new stance's contacts
+    # flicker from one ms to the next, so one sample may miss a foot)
+    return float(np.nanmax(r.timeseries["support_polygon_m"][-500:, :, 0]))
 
 
 def test_robust_standing_still_is_quiet():
@@ -117,7 +118,7 @@ def test_capture_step_survives_a_rectangle_that_topples_the_rigid_posture():
     assert _run("rigid", 3.0, push).summary["fell"]
     r = _run("robust", 3.0, push)
     assert not r.summary["fell"]
-    assert _front_of_support_m(r) > 0.25
+    assert _front_of_support_m(r) > 0.2
 
 
 def test_walk_with_lateral_push_continues():

@@ -241,7 +241,9 @@ def test_capture_step_options_are_validated():
         TrackingController("robust", capture_step_length_m=-0.2)
     with pytest.raises(ParameterError, match="capture_step"):
         TrackingController("robust", capture_step="yes")
-    assert TrackingController("robust", capture_step=False).capture_step is None
+    assert TrackingController("robust", capture_step=False).capture_steps == []
+    with pytest.raises(ParameterError, match="capture_step_max"):
+        TrackingController("robust", capture_step_max=0)
 
 
 def test_compare_cli_rejects_unknown_controllers_and_formats_rows():

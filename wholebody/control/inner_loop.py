@@ -135,6 +135,7 @@ class ZmpInnerLoop:
         self._time_s = 0.0
         self.reference_com_m: np.ndarray | None = None
         self._hulls: dict[tuple[bytes, float], np.ndarray] = {}
+        self.k_zmp = float(gains.k_zmp)  # the servo gain in use (the controller may drop it)
 
     def reset(self, com_in_world_m: np.ndarray, com_vel_in_world_mps: np.ndarray) -> None:
         """Start from the measured CoM state, zero force estimate."""
@@ -232,7 +233,7 @@ class ZmpInnerLoop:
             f_used = f_hat if yield_to_force else np.zeros(2)
             cdd_cmd = self.omega0**2 * (self.c_cmd - u) + f_used / self.mass_kg
             if np.all(np.isfinite(p)):  # no contact (both feet off the floor): LIPM alone
-                cdd_cmd = cdd_cmd + self.gains.k_zmp * self.omega0**2 * (p - u)
+                cdd_cmd = cdd_cmd + self.k_zmp * self.omega0**2 * (p - u)
                 damping = self.gains.k_z_per_s * (p - u)
             else:
                 damping = np.zeros(2)

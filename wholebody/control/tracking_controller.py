@@ -32,12 +32,14 @@ from .inner_loop import InnerLoopGains, ZmpInnerLoop
 from .interface import BodyTargets, ControllerContext, MeasuredState
 from .robust import design_gains
 
-STEP_OPTIONS = {"capture_step": True, "capture_step_length_m": 0.2, "capture_step_duration_s": 0.35,
-                "capture_step_height_m": 0.04, "capture_step_trigger_m": 0.003}
+STEP_OPTIONS = {"capture_step": True, "capture_step_length_m": 0.3, "capture_step_duration_s": 0.35,
+                "capture_step_height_m": 0.04, "capture_step_trigger_m": 0.003, "capture_step_max": 4}
 """Capture-step options and defaults (standing only; :mod:`wholebody.gait.capture_step`): once the
 measured DCM is within ``capture_step_trigger_m`` of the front or back edge of the support polygon
 (= the inner loop's capture margin: the ankles cannot hold it any more), the less loaded foot
-steps ``capture_step_length_m`` along the push in ``capture_step_duration_s``."""
+steps in ``capture_step_duration_s`` to where the LIPM predicts the DCM at touch-down (ZMP on the
+stance edge, the observed force held constant), 0.1 m to ``capture_step_length_m`` beyond the
+foremost foot along the push; up to ``capture_step_max`` steps, one after the other's touch-down."""
 OPTION_NAMES = ("observer_cutoff_hz", "k_z_per_s", "k_zmp", "capture_margin_m", "support_margin_m", "guard",
                 "guard_trigger", "guard_margin_m", "guard_return_rate_per_s", "guard_hold_s", "guard_force_n",
                 "polygon") + tuple(STEP_OPTIONS)
@@ -64,11 +66,14 @@ class TrackingController:
         self._step_options = {name: options.pop(name, default) for name, default in STEP_OPTIONS.items()}
         if not isinstance(self._step_options["capture_step"], bool):
             raise ParameterError("controller_options.capture_step", "must be true or false")
+        n_max = self._step_options["capture_step_max"]
+        if isinstance(n_max, bool) or not isinstance(n_max, int) or n_max < 1:
+            raise ParameterError("controller_options.capture_step_max", f"must be an integer >= 1, got {n_max!r}")
         for name in ("capture_step_length_m", "capture_step_duration_s", "capture_step_height_m"):
             v = self._step_options[name]
             if not isinstance(v, (int, float)) or not np.isfinite(v) or v <= 0:
                 raise ParameterError(f"controller_options.{name}", f"must be a finite positive number, got {v!r}")
-        self.capture_step = None
+        self.capture_steps: list = []
         self._gains = InnerLoopGains(**options)
         self._reference: Any = None
         self._inner: ZmpInnerLoop | None = None
@@ -81,6 +86,7 @@ class TrackingController:
         self.law = self.design.law
         self.dt_s = float(context.dt_s)
         self._omega0 = float(params.omega0)
+        self._mass_kg = float(params.mass_kg)
         self._reference = build_reference(context, state)
         if self._polygon_mode is None:
             self._polygon_mode = "planned"
@@ -98,12 +104,13 @@ class TrackingController:
         c = np.asarray(state.com_in_world_m, dtype=float)
         cd = np.asarray(state.com_vel_in_world_mps, dtype=float)
         if self._step_options["capture_step"] and not ref.is_walking:
-            if self.capture_step is None:
-                ref = self._maybe_step(k, c, cd)
-            elif k == self.capture_step.touchdown_sample:
+            last = self.capture_steps[-1] if self.capture_steps else None
+            if last is not None and k == last.touchdown_sample:
                 from ..gait.capture_step import settle_at
 
-                ref = self._reference = settle_at(ref, k, c[:2] + cd[:2] / self._omega0)
+                ref = self._reference = settle_at(ref, k, c[:2] + cd[:2] / self._omega0, self._omega0, self.dt_s)
+            elif (last is None or k > last.touchdown_sample) and len(self.capture_steps) < self._step_options["capture_step_max"]:
+                ref = self._maybe_step(k, c, cd)
         x_hat = np.array([[c[0], cd[0]], [c[1], cd[1]]])
         phi = np.array([[ref.com_m[k, 0], ref.com_vel_mps[k, 0]], [ref.com_m[k, 1], ref.com_vel_mps[k, 1]]])
         u_des = self.law.zmp_command(ref.zmp_m[k], phi, x_hat)
@@ -133,11 +140,24 @@ class TrackingController:
         d = xi - centre
         if abs(d[0]) / half[0] < abs(d[1]) / half[1]:
             return ref  # leaving sideways: a lateral step would need the loaded foot (not done)
-        swing = "left" if d[1] < 0.0 else "right"  # the less loaded foot
-        start = ref.sole_position_m[swing][k]
-        landing = start[:2] + np.array([np.sign(d[0]) * opt["capture_step_length_m"], 0.0])
-        self._reference, self.capture_step = with_capture_step(
+        feet = {side: ref.sole_position_m[side][k][:2] for side in ("left", "right")}
+        # the less loaded foot is the one farther from the DCM
+        swing = max(feet, key=lambda side: float(np.linalg.norm(feet[side] - xi)))
+        direction = np.sign(d[0])
+        foremost = max(direction * feet["left"][0], direction * feet["right"][0]) * direction
+        # DCM at touch-down on the LIPM: xi_dot = omega0 (xi - p) + f / (m omega0), p on the edge
+        w, T = self._omega0, opt["capture_step_duration_s"]
+        edge = float(np.max(direction * hull[:, 0])) * direction
+        xi_eq = edge - float(self._inner.f_hat[0]) / (self._mass_kg * w**2)
+        xi_touchdown = xi_eq + (xi[0] - xi_eq) * np.exp(w * T)
+        length = float(np.clip(direction * (xi_touchdown - foremost), 0.1, opt["capture_step_length_m"]))
+        landing = np.array([foremost + direction * length, feet[swing][1]])
+        self._reference, step = with_capture_step(
             ref, k + 1, swing, landing, opt["capture_step_duration_s"], opt["capture_step_height_m"], self.dt_s)
+        self.capture_steps.append(step)
+        # the measured ZMP of a fresh stance chatters between the feet (contact flicker, 20-120 mm
+        # from one ms to the next); the ZMP servo would feed that into the commanded CoM
+        self._inner.k_zmp = 0.0
         return self._reference
 
     def _targets(self, k: int, com_xy: np.ndarray, zmp_cmd: np.ndarray | None) -> BodyTargets:

@@ -68,15 +68,34 @@ def with_capture_step(ref: WalkingReference, k0: int, swing_side: str, landing_x
     return new, CaptureStep(swing_side, k0, k1, (float(target[0]), float(target[1])))
 
 
-def settle_at(ref: WalkingReference, k: int, point_xy_m: np.ndarray, margin_m: float = 0.03) -> WalkingReference:
-    """The reference standing at ``point_xy_m`` from sample ``k`` on: mu = phi = the point clamped
-    into the support polygon of sample k shrunk by ``margin_m``, zero reference velocity."""
-    from .support_region import clamp, clean_vertices, shrink
+def settle_at(ref: WalkingReference, k: int, point_xy_m: np.ndarray, omega0: float, dt_s: float,
+              margin_m: float = 0.03, recentre_s: float = 1.5) -> WalkingReference:
+    """The reference standing at ``point_xy_m`` from sample ``k`` on, then back to the middle of
+    the stance.
 
+    phi starts at the point clamped into the support polygon of sample k shrunk by ``margin_m``,
+    at rest, and moves to the midpoint of the two sole centres along a quintic blend over
+    ``recentre_s``; mu = phi - phi_ddot / omega0^2 ((1) without force), so the pair is the LIPM's.
+    """
+    from .support_region import clamp, clean_vertices, shrink
+    from .swing_foot import quintic_blend
+
+    if not np.isfinite(recentre_s) or recentre_s <= 0:
+        raise ParameterError("recentre_s", f"must be a finite positive number, got {recentre_s!r}")
     hull = shrink(clean_vertices(ref.support_polygon(k)), margin_m)
-    point, _ = clamp(np.asarray(point_xy_m, dtype=float)[:2], hull)
+    start, _ = clamp(np.asarray(point_xy_m, dtype=float)[:2], hull)
+    goal = 0.5 * (ref.sole_position_m["left"][k, :2] + ref.sole_position_m["right"][k, :2])
     mu, com, com_vel = ref.zmp_m.copy(), ref.com_m.copy(), ref.com_vel_mps.copy()
-    mu[k:] = point
-    com[k:] = point
-    com_vel[k:] = 0.0
+    n_total = com.shape[0]
+    tau_s = (np.arange(k, n_total) - k) * dt_s
+    t = np.clip(tau_s / recentre_s, 0.0, 1.0)
+    inside = (tau_s < recentre_s)[:, None]
+    s = quintic_blend(t)[:, None]
+    s_dot = np.where(inside, (30.0 * t**2 - 60.0 * t**3 + 30.0 * t**4)[:, None] / recentre_s, 0.0)
+    s_ddot = np.where(inside, (60.0 * t - 180.0 * t**2 + 120.0 * t**3)[:, None] / recentre_s**2, 0.0)
+    delta = goal - start
+    com[k:] = start + s * delta
+    com_vel[k:] = s_dot * delta
+    n_mu = mu.shape[0] - k
+    mu[k:] = com[k:k + n_mu] - (s_ddot[:n_mu] * delta) / omega0**2
     return replace(ref, zmp_m=mu, com_m=com, com_vel_mps=com_vel)
