@@ -74,6 +74,8 @@ class TrackingController:
             if not isinstance(v, (int, float)) or not np.isfinite(v) or v <= 0:
                 raise ParameterError(f"controller_options.{name}", f"must be a finite positive number, got {v!r}")
         self.capture_steps: list = []
+        self._step_hull_key: bytes | None = None
+        self._step_hull: np.ndarray | None = None
         self._gains = InnerLoopGains(**options)
         self._reference: Any = None
         self._inner: ZmpInnerLoop | None = None
@@ -132,7 +134,11 @@ class TrackingController:
 
         ref, opt = self._reference, self._step_options
         xi = c[:2] + cd[:2] / self._omega0
-        hull = polygon.clean_vertices(ref.support_polygon(k))
+        planned = ref.support_polygon(k)
+        key = planned.tobytes()
+        if key != self._step_hull_key:  # the hull changes only when the plan does
+            self._step_hull, self._step_hull_key = polygon.clean_vertices(planned), key
+        hull = self._step_hull
         if polygon.signed_margin(xi, hull) >= opt["capture_step_trigger_m"]:
             return ref
         centre = hull.mean(axis=0)
