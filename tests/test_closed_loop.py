@@ -115,10 +115,17 @@ def test_capture_step_survives_a_rectangle_that_topples_the_rigid_posture():
     # 0.1 s, 450 N at the CoM in +x: beyond the LIPM ankle ceiling (373 N) and beyond what the
     # rigid posture survives by pivoting on its toes (401 N)
     push = [{"start_s": 0.3, "duration_s": 0.1, "force_n": [450.0, 0.0, 0.0], "profile": "rectangle"}]
-    assert _run("rigid", 3.0, push).summary["fell"]
+    rigid = _run("rigid", 3.0, push).summary
+    assert rigid["fell"] and rigid["capture_steps"] == []
     r = _run("robust", 3.0, push)
     assert not r.summary["fell"]
-    assert _front_of_support_m(r) > 0.2
+    (step,) = r.summary["capture_steps"]
+    assert 0.3 < step["lift_off_s"] < 0.5 and step["touchdown_s"] == pytest.approx(step["lift_off_s"] + 0.35, abs=2e-3)
+    assert 0.09 <= step["landing_xy_m"][0] <= 0.31  # 0.1-0.3 m beyond the feet (initially at x ~ -0.01)
+    assert _front_of_support_m(r) > 0.2  # and the measured contacts are there
+    from wholebody.scenario.summary import format_summary
+
+    assert "capture step" in format_summary(r.summary)
 
 
 def test_walk_with_lateral_push_continues():

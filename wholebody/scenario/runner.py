@@ -368,7 +368,9 @@ def _closed_loop_fields(summary: dict, ts: dict, run: "TalosRun") -> None:
     ``lipm_peak_error_m``: peak |z| of the same controller on the LIPM (7) under the same push
     (LIPM-equivalent force: physical force x z_point / z_CoM at onset), None without a gain K;
     ``commanded_vs_measured_rms_pushes_m``: RMS of measured minus commanded ZMP while a push
-    acts (None without pushes or without a ZMP command)."""
+    acts (None without pushes or without a ZMP command); top level ``capture_steps``: the
+    capture steps the controller took (swing side, lift-off and touch-down times [s], landing
+    position of the sole origin [m]), an empty list for controllers that do not step."""
     from ..control.lipm_prediction import lipm_peak_errors
     from ..lipm import discretize
 
@@ -389,6 +391,13 @@ def _closed_loop_fields(summary: dict, ts: dict, run: "TalosRun") -> None:
         d = ts["zmp_contacts_m"][pushing, i] - ts["zmp_cmd_m"][pushing, i]
         d = d[np.isfinite(d)]
         entry["commanded_vs_measured_rms_pushes_m"] = float(np.sqrt(np.mean(d * d))) if d.size else None
+    dt = run.dt
+    summary["capture_steps"] = [
+        {"swing_side": st.swing_side, "lift_off_s": st.start_sample * dt, "touchdown_s": st.touchdown_sample * dt,
+         "landing_xy_m": list(st.landing_xy_m)}
+        for st in getattr(run.controller, "capture_steps", [])
+        if st.start_sample < n  # a run cut short by a fall may end before a planned step
+    ]
 
 
 def _link_com_world(backend: Any, link: str) -> np.ndarray:

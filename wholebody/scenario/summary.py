@@ -140,6 +140,9 @@ def format_summary(summary: dict) -> str:
         lines.append(f"  ZMP peak error {axis}     {pe_s}  = {ratio} sigma (sigma {z['sigma_m'] * 1000:.1f} mm)")
     d = summary["zmp_methods_rms_diff_m"]
     lines.append(f"  ZMP contacts vs F/T  {'n/a' if d is None else f'{d * 1000:.3f} mm RMS'}")
+    for st in summary.get("capture_steps") or []:
+        lines.append(f"  capture step         {st['swing_side']} foot at {st['lift_off_s']:.3f} s, down at "
+                     f"{st['touchdown_s']:.3f} s on x {st['landing_xy_m'][0]:+.3f} m")
     for p in summary["pushes"]:
         lines.append(f"  push {p['index']}: {p['profile']} at {p['link'] or 'CoM'} peak {p['peak_force_n']:.1f} N, "
                      f"impulse {p['impulse_ns']:.2f} N s, energy {p['energy_l2']:.1f}")
