@@ -28,7 +28,7 @@ BRACKETS = {"worst_case": (0.5, 2.0), "rectangle": (0.25, 4.0), "half_sine": (0.
 START_S = 0.3
 
 
-def _inside(args: tuple) -> tuple:
+def _run_case(args: tuple) -> tuple:
     """One run -> (key, E, passed, fell, peak/sigma); ``passed`` per ``criterion`` (see main)."""
     controller, axis, shape, E, duration, options, settle_s, criterion = args
     from wholebody.scenario.runner import run_scenario
@@ -111,7 +111,7 @@ def main() -> None:
         tasks = [(k[0], k[1], k[2], E, a.duration, opts if k[0] != "rigid" else {}, a.settle, a.criterion)
                  for k in keys for E in (lo[k], hi[k])]
         ends = {}
-        for key, E, inside, fell, peak in pool.map(_inside, tasks):
+        for key, E, inside, fell, peak in pool.map(_run_case, tasks):
             log.append((key, E, inside, fell, peak))
             print("run", *key, f"E={E:.4f}", "pass" if inside else "fail", "fell" if fell else "",
                   f"peak/sigma={peak:.3f}", flush=True)
@@ -128,7 +128,7 @@ def main() -> None:
         for it in range(a.iterations):
             tasks = [(k[0], k[1], k[2], math.sqrt(lo[k] * hi[k]), a.duration, opts if k[0] != "rigid" else {},
                       a.settle, a.criterion) for k in open_keys]
-            for key, E, inside, fell, peak in pool.map(_inside, tasks):
+            for key, E, inside, fell, peak in pool.map(_run_case, tasks):
                 log.append((key, E, inside, fell, peak))
                 print("run", *key, f"E={E:.4f}", "pass" if inside else "fail", "fell" if fell else "",
                       f"peak/sigma={peak:.3f}", flush=True)

@@ -134,7 +134,7 @@ class ZmpInnerLoop:
         self._guard_until_s = -math.inf
         self._time_s = 0.0
         self.reference_com_m: np.ndarray | None = None
-        self._hulls: dict[tuple[bytes, float], np.ndarray] = {}
+        self._hulls: dict[tuple[bytes, float | None], np.ndarray] = {}
         self.k_zmp = float(gains.k_zmp)  # the servo gain in use (the controller may drop it)
 
     def reset(self, com_in_world_m: np.ndarray, com_vel_in_world_mps: np.ndarray) -> None:
@@ -146,24 +146,28 @@ class ZmpInnerLoop:
         self._guard_until_s = -math.inf
         self._time_s = 0.0
 
-    def _shrunk(self, support_polygon_m: np.ndarray, margin_m: float) -> np.ndarray:
-        """The support polygon shrunk by ``margin_m`` (cached while the polygon is unchanged)."""
+    def hull(self, support_polygon_m: np.ndarray, margin_m: float | None = None) -> np.ndarray:
+        """The convex hull of a support polygon, shrunk by ``margin_m`` if given (cached while
+        the polygon is unchanged)."""
         v = np.asarray(support_polygon_m, dtype=float)
-        key = (np.round(v[np.isfinite(v).all(axis=-1)], 6).tobytes(), float(margin_m))
+        key = (np.round(v[np.isfinite(v).all(axis=-1)], 6).tobytes(), margin_m)
         hull = self._hulls.get(key)
         if hull is None:
             if len(self._hulls) > 64:  # a walk visits a handful of polygons; bound the cache anyway
                 self._hulls.clear()
-            hull = self._hulls[key] = polygon.shrink(polygon.clean_vertices(v), margin_m)
+            hull = polygon.clean_vertices(v)
+            if margin_m is not None:
+                hull = polygon.shrink(hull, margin_m)
+            self._hulls[key] = hull
         return hull
 
     def shrunk_support(self, support_polygon_m: np.ndarray) -> np.ndarray:
         """The support polygon shrunk by ``support_margin_m``: where u is clamped."""
-        return self._shrunk(support_polygon_m, self.gains.support_margin_m)
+        return self.hull(support_polygon_m, self.gains.support_margin_m)
 
     def guard_region(self, support_polygon_m: np.ndarray) -> np.ndarray:
         """The support polygon shrunk by ``guard_margin_m``."""
-        return self._shrunk(support_polygon_m, self.gains.guard_margin_m)
+        return self.hull(support_polygon_m, self.gains.guard_margin_m)
 
     def observe(self, zmp_meas_m: np.ndarray, com_meas_m: np.ndarray, com_vel_meas_mps: np.ndarray) -> np.ndarray:
         """Update and return f_hat from the measured ZMP and CoM state (momentum observer)."""
@@ -200,7 +204,7 @@ class ZmpInnerLoop:
         capturing = (saturated and self.gains.capture_margin_m is not None
                      and polygon.signed_margin(xi, hull) < 0.0)
         if capturing:
-            u, _ = polygon.clamp(u_des, self._shrunk(support_polygon_m, self.gains.capture_margin_m))
+            u, _ = polygon.clamp(u_des, self.hull(support_polygon_m, self.gains.capture_margin_m))
         f_hat = self.observe(zmp_meas_m, com_meas_m, com_vel_meas_mps)
         p = np.asarray(zmp_meas_m, dtype=float)[:2]
         self._time_s += self.dt_s

@@ -22,6 +22,7 @@ The same class serves ``robust``, ``hinf1``..``hinf4`` and ``dcm``: only K diffe
 
 from __future__ import annotations
 
+from dataclasses import dataclass, fields
 from typing import Any
 
 import numpy as np
@@ -32,24 +33,50 @@ from .inner_loop import InnerLoopGains, ZmpInnerLoop
 from .interface import BodyTargets, ControllerContext, MeasuredState
 from .robust import design_gains
 
-STEP_OPTIONS = {"capture_step": True, "capture_step_length_m": 0.3, "capture_step_duration_s": 0.35,
-                "capture_step_height_m": 0.04, "capture_step_trigger_m": 0.003, "capture_step_max": 4}
-"""Capture-step options and defaults (standing only; :mod:`wholebody.gait.capture_step`): once the
-measured DCM is within ``capture_step_trigger_m`` of the front or back edge of the support polygon
-(= the inner loop's capture margin: the ankles cannot hold it any more), the less loaded foot
-steps in ``capture_step_duration_s`` to where the LIPM predicts the DCM at touch-down (ZMP on the
-stance edge, the observed force held constant), 0.1 m to ``capture_step_length_m`` beyond the
-foremost foot along the push; up to ``capture_step_max`` steps, one after the other's touch-down."""
+@dataclass(frozen=True)
+class CaptureStepOptions:
+    """When and how the controller steps (standing only; :mod:`wholebody.gait.capture_step`).
+
+    Once the measured DCM is within ``capture_step_trigger_m`` of the front or back edge of the
+    support polygon (= the inner loop's capture margin: the ankles cannot hold it any more), the
+    less loaded foot steps in ``capture_step_duration_s`` to where the LIPM predicts the DCM at
+    touch-down (ZMP on the stance edge, the observed force held constant), 0.1 m to
+    ``capture_step_length_m`` beyond the foremost foot along the push; up to ``capture_step_max``
+    steps, one after the other's touch-down. The field names are the scenario's
+    ``controller_options`` keys.
+    """
+
+    capture_step: bool = True
+    capture_step_length_m: float = 0.3
+    capture_step_duration_s: float = 0.35
+    capture_step_height_m: float = 0.04
+    capture_step_trigger_m: float = 0.003
+    capture_step_max: int = 4
+
+    def __post_init__(self) -> None:
+        if not isinstance(self.capture_step, bool):
+            raise ParameterError("controller_options.capture_step", "must be true or false")
+        n_max = self.capture_step_max
+        if isinstance(n_max, bool) or not isinstance(n_max, int) or n_max < 1:
+            raise ParameterError("controller_options.capture_step_max", f"must be an integer >= 1, got {n_max!r}")
+        for name in ("capture_step_length_m", "capture_step_duration_s", "capture_step_height_m"):
+            v = getattr(self, name)
+            if not isinstance(v, (int, float)) or not np.isfinite(v) or v <= 0:
+                raise ParameterError(f"controller_options.{name}", f"must be a finite positive number, got {v!r}")
+
+
+STEP_OPTION_NAMES = tuple(f.name for f in fields(CaptureStepOptions))
 OPTION_NAMES = ("observer_cutoff_hz", "k_z_per_s", "k_zmp", "capture_margin_m", "support_margin_m", "guard",
                 "guard_trigger", "guard_margin_m", "guard_return_rate_per_s", "guard_hold_s", "guard_force_n",
-                "polygon") + tuple(STEP_OPTIONS)
+                "polygon") + STEP_OPTION_NAMES
 
 
 class TrackingController:
     """Controller (6) with gain ``name`` on the full body (see module docstring).
 
     Options (scenario ``controller_options`` / keyword arguments): the fields of
-    :class:`~wholebody.control.inner_loop.InnerLoopGains`, and ``polygon``: ``"planned"``
+    :class:`~wholebody.control.inner_loop.InnerLoopGains` and of :class:`CaptureStepOptions`,
+    and ``polygon``: ``"planned"``
     (default: clamp u into the gait's support region, the feet flat where the plan puts them)
     or ``"measured"`` (the measured contact polygon; the plan when that one is degenerate).
     """
@@ -63,19 +90,8 @@ class TrackingController:
         self._polygon_mode = options.pop("polygon", None)
         if self._polygon_mode not in (None, "measured", "planned"):
             raise ParameterError("controller_options.polygon", "must be 'measured' or 'planned'")
-        self._step_options = {name: options.pop(name, default) for name, default in STEP_OPTIONS.items()}
-        if not isinstance(self._step_options["capture_step"], bool):
-            raise ParameterError("controller_options.capture_step", "must be true or false")
-        n_max = self._step_options["capture_step_max"]
-        if isinstance(n_max, bool) or not isinstance(n_max, int) or n_max < 1:
-            raise ParameterError("controller_options.capture_step_max", f"must be an integer >= 1, got {n_max!r}")
-        for name in ("capture_step_length_m", "capture_step_duration_s", "capture_step_height_m"):
-            v = self._step_options[name]
-            if not isinstance(v, (int, float)) or not np.isfinite(v) or v <= 0:
-                raise ParameterError(f"controller_options.{name}", f"must be a finite positive number, got {v!r}")
+        self._step = CaptureStepOptions(**{name: options.pop(name) for name in STEP_OPTION_NAMES if name in options})
         self.capture_steps: list = []
-        self._step_hull_key: bytes | None = None
-        self._step_hull: np.ndarray | None = None
         self._gains = InnerLoopGains(**options)
         self._reference: Any = None
         self._inner: ZmpInnerLoop | None = None
@@ -105,18 +121,20 @@ class TrackingController:
         k = min(int(round(state.time_s / self.dt_s)), ref.n - 1)
         c = np.asarray(state.com_in_world_m, dtype=float)
         cd = np.asarray(state.com_vel_in_world_mps, dtype=float)
-        if self._step_options["capture_step"] and not ref.is_walking:
+        planned = ref.support_polygon(k)
+        if self._step.capture_step and not ref.is_walking:
             last = self.capture_steps[-1] if self.capture_steps else None
             if last is not None and k == last.touchdown_sample:
                 from ..gait.capture_step import settle_at
 
                 ref = self._reference = settle_at(ref, k, c[:2] + cd[:2] / self._omega0, self._omega0, self.dt_s)
-            elif (last is None or k > last.touchdown_sample) and len(self.capture_steps) < self._step_options["capture_step_max"]:
-                ref = self._maybe_step(k, c, cd)
+            elif (last is None or k > last.touchdown_sample) and len(self.capture_steps) < self._step.capture_step_max:
+                stepped = self._maybe_step(k, c, cd, planned)
+                if stepped is not ref:
+                    ref, planned = stepped, stepped.support_polygon(k)
         x_hat = np.array([[c[0], cd[0]], [c[1], cd[1]]])
         phi = np.array([[ref.com_m[k, 0], ref.com_vel_mps[k, 0]], [ref.com_m[k, 1], ref.com_vel_mps[k, 1]]])
         u_des = self.law.zmp_command(ref.zmp_m[k], phi, x_hat)
-        planned = ref.support_polygon(k)
         polygon = planned if self._polygon_mode == "planned" else state.support_polygon_in_world_m
         inner.reference_com_m = ref.com_m[k]
         try:
@@ -126,20 +144,17 @@ class TrackingController:
         self.last = out
         return self._targets(k, out.com_cmd_in_world_m, out.zmp_cmd_in_world_m)
 
-    def _maybe_step(self, k: int, c: np.ndarray, cd: np.ndarray):
+    def _maybe_step(self, k: int, c: np.ndarray, cd: np.ndarray, planned: np.ndarray):
         """Insert a capture step once the measured DCM is within ``capture_step_trigger_m`` of the
-        front or back edge of the support polygon (the ankles alone cannot capture it)."""
+        front or back edge of the planned support polygon (the ankles alone cannot capture it);
+        returns the (possibly new) reference."""
         from ..gait import support_region as polygon
         from ..gait.capture_step import with_capture_step
 
-        ref, opt = self._reference, self._step_options
+        ref, opt = self._reference, self._step
         xi = c[:2] + cd[:2] / self._omega0
-        planned = ref.support_polygon(k)
-        key = planned.tobytes()
-        if key != self._step_hull_key:  # the hull changes only when the plan does
-            self._step_hull, self._step_hull_key = polygon.clean_vertices(planned), key
-        hull = self._step_hull
-        if polygon.signed_margin(xi, hull) >= opt["capture_step_trigger_m"]:
+        hull = self._inner.hull(planned)
+        if polygon.signed_margin(xi, hull) >= opt.capture_step_trigger_m:
             return ref
         centre = hull.mean(axis=0)
         half = 0.5 * np.ptp(hull, axis=0)
@@ -152,14 +167,14 @@ class TrackingController:
         direction = np.sign(d[0])
         foremost = max(direction * feet["left"][0], direction * feet["right"][0]) * direction
         # DCM at touch-down on the LIPM: xi_dot = omega0 (xi - p) + f / (m omega0), p on the edge
-        w, T = self._omega0, opt["capture_step_duration_s"]
+        w, T = self._omega0, opt.capture_step_duration_s
         edge = float(np.max(direction * hull[:, 0])) * direction
         xi_eq = edge - float(self._inner.f_hat[0]) / (self._mass_kg * w**2)
         xi_touchdown = xi_eq + (xi[0] - xi_eq) * np.exp(w * T)
-        length = float(np.clip(direction * (xi_touchdown - foremost), 0.1, opt["capture_step_length_m"]))
+        length = float(np.clip(direction * (xi_touchdown - foremost), 0.1, opt.capture_step_length_m))
         landing = np.array([foremost + direction * length, feet[swing][1]])
         self._reference, step = with_capture_step(
-            ref, k + 1, swing, landing, opt["capture_step_duration_s"], opt["capture_step_height_m"], self.dt_s)
+            ref, k + 1, swing, landing, opt.capture_step_duration_s, opt.capture_step_height_m, self.dt_s)
         self.capture_steps.append(step)
         # the measured ZMP of a fresh stance chatters between the feet (contact flicker, 20-120 mm
         # from one ms to the next); the ZMP servo would feed that into the commanded CoM

@@ -10,10 +10,12 @@ again over the new double support. :func:`with_capture_step` rewrites a
   (quintic horizontal blend, ``64 t^3 (1 - t)^3`` height bump) to ``landing_xy_m``;
 * mu and phi are unchanged until touch-down (the tracking law (6) with u clamped into the
   stance foot does the braking); at touch-down the controller calls :func:`settle_at` with the
-  measured DCM: from then on mu = phi = that point (clamped into the new double-support polygon
-  shrunk by ``margin_m``), c_dot_ref = 0. With u = mu - K (phi - x_hat) the ZMP then starts at
-  the capture point, where the DCM stops (xi_dot = omega0 (xi - u) = 0), instead of braking
-  toward a reference centre it cannot reach without tipping the front foot.
+  measured DCM: phi starts at that point (clamped into the new double-support polygon shrunk by
+  ``margin_m``), at rest, with mu = phi, and returns to the middle of the stance in
+  ``recentre_s`` along a quintic blend with mu = phi - phi_ddot / omega0^2. With
+  u = mu - K (phi - x_hat) the ZMP then starts at the capture point, where the DCM stops
+  (xi_dot = omega0 (xi - u) = 0), instead of braking toward a reference centre it cannot reach
+  without tipping the front foot.
 
 Pure geometry on the reference arrays: no controller, no simulator.
 """
@@ -25,7 +27,7 @@ from dataclasses import dataclass, replace
 import numpy as np
 
 from ..exceptions import ParameterError
-from .swing_foot import swing_positions
+from .swing_foot import quintic_blend_rates, swing_positions
 from .walking import WalkingReference
 
 
@@ -78,7 +80,6 @@ def settle_at(ref: WalkingReference, k: int, point_xy_m: np.ndarray, omega0: flo
     ``recentre_s``; mu = phi - phi_ddot / omega0^2 ((1) without force), so the pair is the LIPM's.
     """
     from .support_region import clamp, clean_vertices, shrink
-    from .swing_foot import quintic_blend
 
     if not np.isfinite(recentre_s) or recentre_s <= 0:
         raise ParameterError("recentre_s", f"must be a finite positive number, got {recentre_s!r}")
@@ -87,12 +88,8 @@ def settle_at(ref: WalkingReference, k: int, point_xy_m: np.ndarray, omega0: flo
     goal = 0.5 * (ref.sole_position_m["left"][k, :2] + ref.sole_position_m["right"][k, :2])
     mu, com, com_vel = ref.zmp_m.copy(), ref.com_m.copy(), ref.com_vel_mps.copy()
     n_total = com.shape[0]
-    tau_s = (np.arange(k, n_total) - k) * dt_s
-    t = np.clip(tau_s / recentre_s, 0.0, 1.0)
-    inside = (tau_s < recentre_s)[:, None]
-    s = quintic_blend(t)[:, None]
-    s_dot = np.where(inside, (30.0 * t**2 - 60.0 * t**3 + 30.0 * t**4)[:, None] / recentre_s, 0.0)
-    s_ddot = np.where(inside, (60.0 * t - 180.0 * t**2 + 120.0 * t**3)[:, None] / recentre_s**2, 0.0)
+    t = (np.arange(k, n_total) - k) * dt_s / recentre_s
+    s, s_dot, s_ddot = (a[:, None] for a in quintic_blend_rates(t, recentre_s))
     delta = goal - start
     com[k:] = start + s * delta
     com_vel[k:] = s_dot * delta

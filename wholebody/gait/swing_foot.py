@@ -19,6 +19,16 @@ def quintic_blend(t: np.ndarray) -> np.ndarray:
     return t**3 * (10.0 - 15.0 * t + 6.0 * t**2)
 
 
+def quintic_blend_rates(t: np.ndarray, duration_s: float) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """s, ds/dt [1/s] and d2s/dt2 [1/s^2] of :func:`quintic_blend` over ``duration_s``
+    (t normalised; the rates are zero outside [0, 1))."""
+    t = np.clip(np.asarray(t, dtype=float), 0.0, 1.0)
+    moving = t < 1.0
+    rate = np.where(moving, 30.0 * t**2 - 60.0 * t**3 + 30.0 * t**4, 0.0) / duration_s
+    accel = np.where(moving, 60.0 * t - 180.0 * t**2 + 120.0 * t**3, 0.0) / duration_s**2
+    return quintic_blend(t), rate, accel
+
+
 def height_bump(t: np.ndarray) -> np.ndarray:
     """64 t^3 (1 - t)^3 on t clipped to [0, 1] (1 at t = 0.5)."""
     t = np.clip(np.asarray(t, dtype=float), 0.0, 1.0)
