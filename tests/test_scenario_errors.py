@@ -18,7 +18,7 @@ CASES = {
                     "colour: unknown key (allowed: robot, controller, duration_s, seed, gait, pushes, controller_options, sensing, model_error, payload, engine, ground)"),
     "unknown push key": (PUSH + "{start_s: 1.0, duration_s: 0.1, force_n: [0, 10, 0], strength: 3}\n",
                          "pushes.0.strength: unknown key (allowed: start_s, duration_s, profile, force_n, axis, "
-                         "energy_gamma, link)"),
+                         "energy_gamma, link, direction_deg)"),
     "wrong type": ("robot: talos\ncontroller: rigid\nduration_s: long\n", "duration_s: must be a number, got 'long'"),
     "bool is not a number": ("robot: talos\ncontroller: rigid\nduration_s: true\n",
                              "duration_s: must be a number, got True"),
@@ -46,6 +46,14 @@ CASES = {
                                    "duration_s: 0.2}\n",
                                    "pushes.0.duration_s: not allowed for profile worst_case (it lasts until the "
                                    "impulse response has decayed)"),
+    "direction and axis": (PUSH + "{start_s: 1.0, axis: y, direction_deg: 45, energy_gamma: 0.9, profile: worst_case}\n",
+                           "pushes.0.direction_deg: give either axis or direction_deg, not both"),
+    "direction with a force": (PUSH + "{start_s: 1.0, duration_s: 0.1, force_n: [0, 10, 0], direction_deg: 45}\n",
+                               "pushes.0.direction_deg: only allowed with energy_gamma (force_n gives the direction)"),
+    "direction not a number": (PUSH + "{start_s: 1.0, direction_deg: north, energy_gamma: 0.9, profile: worst_case}\n",
+                               "pushes.0.direction_deg: must be a number, got 'north'"),
+    "direction out of range": (PUSH + "{start_s: 1.0, direction_deg: 720, energy_gamma: 0.9, profile: worst_case}\n",
+                               "pushes.0.direction_deg: must be <= 360.0, got 720"),
     "missing field": ("robot: talos\nduration_s: 2\n", "controller: is required"),
     "YAML syntax error": ("robot: talos\ncontroller: [rigid\n",
                           "scenario: YAML syntax error at line 3, column 1: expected ',' or ']', but got "
@@ -73,7 +81,8 @@ def test_valid_scenario_passes():
     assert s.duration_s == 2.0 and s.pushes[0].force_n == (0.0, 10.0, 0.0)
 
 
-@pytest.mark.parametrize("name", ["unknown key", "NaN", "force and energy", "YAML syntax error", "zero steps"])
+@pytest.mark.parametrize("name", ["unknown key", "NaN", "force and energy", "YAML syntax error", "zero steps",
+                                  "direction and axis"])
 def test_cli_prints_one_line_and_exits_2(name, tmp_path, capsys):
     from wholebody.cli import main
 

@@ -43,7 +43,7 @@ def test_energy_push_and_walk_gait_fields_of_later_issues_are_accepted():
     (BASE + "pushes:\n  - {start_s: 1, duration_s: 0.1}\n",
      "pushes.0.force_n: one of force_n [fx, fy, fz] or energy_gamma (with axis) is required"),
     (BASE + "pushes:\n  - {start_s: 1, energy_gamma: 1.0, profile: worst_case}\n",
-     "pushes.0.axis: is required with energy_gamma (allowed: x, y)"),
+     "pushes.0.axis: is required with energy_gamma (allowed: x, y), or direction_deg instead"),
     (BASE + "pushes:\n  - {start_s: 1, axis: z, energy_gamma: 1.0, profile: worst_case}\n",
      "pushes.0.axis: unknown value 'z' (allowed: x or y)"),
     (BASE + "pushes:\n  - {start_s: 1, force_n: [1, 0, 0], profile: worst_case}\n",

@@ -169,6 +169,9 @@ def apply_direction_helper(data: dict[str, Any]) -> None:
     for k, push in enumerate(data.get("pushes") or []):
         if not isinstance(push, dict) or not any(key in push for key in DIRECTION_KEYS):
             continue
+        if "magnitude_n" not in push and push.get("energy_gamma") is not None:
+            push.pop("axis", None)  # an energy push along direction_deg (scenario field, gamma(theta) units)
+            continue
         old = push.get("force_n") or [0.0, 0.0, 0.0]
         if not isinstance(old, list) or len(old) != 3:
             raise ScenarioError(f"pushes.{k}.force_n", f"must be [fx, fy, fz] to combine with the direction helper, got {old!r}")
@@ -191,9 +194,11 @@ def apply_direction_helper(data: dict[str, Any]) -> None:
 
 
 def push_direction_deg(push: dict[str, Any]) -> float | None:
-    """Horizontal direction of a canonical push in degrees [0, 360): from ``force_n``, or
-    0/90 for ``axis: x|y`` pushes (180/270 when ``energy_gamma`` is negative)."""
+    """Horizontal direction of a canonical push in degrees [0, 360): from ``force_n``, an energy
+    push's ``direction_deg``, or 0/90 for ``axis: x|y`` pushes (180/270 when ``energy_gamma`` is negative)."""
     force = push.get("force_n")
+    if push.get("direction_deg") is not None and not force:
+        return float(push["direction_deg"]) % 360.0
     if force:
         if abs(force[0]) < 1e-12 and abs(force[1]) < 1e-12:
             return None

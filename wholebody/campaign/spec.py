@@ -35,7 +35,10 @@ seed: 0                           # optional: seed of the draws (numpy default_r
   and ``pushes.K.magnitude_n`` set the horizontal world-frame force of push K,
   ``force_n = [magnitude cos(direction), magnitude sin(direction), fz]`` (0 deg = +x, 90 deg = +y,
   fz kept from the base push, 0 if none). A missing one of the two is taken from the base push's
-  ``force_n``. Setting either turns an ``axis``/``energy_gamma`` push into a ``force_n`` push.
+  ``force_n``. Setting either turns an ``axis``/``energy_gamma`` push into a ``force_n`` push,
+  except ``direction_deg`` alone on an ``energy_gamma`` push: that stays the scenario's
+  ``direction_deg`` (energy in units of gamma(theta), e.g. the worst case (16) along theta) and
+  replaces the push's ``axis``.
 
 Errors are :class:`~wholebody.exceptions.ScenarioError` naming the field
 (``grid.pushes.3.energy_gamma: base has no pushes[3] (it has 1)``).

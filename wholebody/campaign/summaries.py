@@ -2,7 +2,8 @@
 
 Definitions (per controller and push direction, over the ``ok`` rows of the store):
 
-* push direction: of the case's first push -- ``atan2(fy, fx)`` of ``force_n``, or 0/90 deg for
+* push direction: of the case's first push -- ``atan2(fy, fx)`` of ``force_n``, an energy push's
+  ``direction_deg``, or 0/90 deg for
   ``axis: x|y`` pushes (180/270 when ``energy_gamma`` < 0); degrees in [0, 360).
 * push energy: the summary's ``pushes.0.energy_l2`` (paper sense, ``(sum_k f[k]^2)^(1/2)`` over
   1 ms samples); in units of gamma: ``energy_l2 / gamma_certified`` when the summary reports

@@ -28,8 +28,9 @@ import numpy as np
 
 from ..control.interface import BodyTargets, ControllerContext, MeasuredState
 from ..control.registry import make_controller
-from ..disturbances import (HalfSineProfile, Push, RectangleProfile, SampledProfile,
-                            lipm_equivalent_scale, sample_profile, unit_shape_energy)
+from ..disturbances import (DirectionalWorstCaseProfile, HalfSineProfile, Push, RectangleProfile, SampledProfile,
+                            direction_gamma, horizontal_unit, lipm_equivalent_scale, sample_profile,
+                            unit_shape_energy)
 from ..exceptions import ScenarioError
 from ..params import RobotParams
 from ..sim.support import MAX_VERTICES, padded
@@ -108,13 +109,27 @@ def _robust_gain(params: RobotParams, axis: str, cache: dict) -> Any:
     return cache[axis]
 
 
+def _same_gain_on_both_axes(params: RobotParams, cache: dict, field: str) -> Any:
+    """The robust synthesis of x (checked equal to y's K): a push along a direction uses one
+    worst-case shape for both axes (:func:`wholebody.disturbances.direction_gamma`)."""
+    rx, ry = _robust_gain(params, "x", cache), _robust_gain(params, "y", cache)
+    kx, ky = np.asarray(rx.K, dtype=float).reshape(-1), np.asarray(ry.K, dtype=float).reshape(-1)
+    if not np.allclose(kx, ky, rtol=1e-9, atol=0.0):
+        raise ScenarioError(field, f"needs the same robust K on x and y (got {kx.tolist()} and {ky.tolist()}); "
+                                   "use axis: x or y")
+    return rx
+
+
 def resolve_pushes(scenario: Scenario, params: RobotParams, n_steps: int, dt_s: float,
                    point_height_m: dict[str | None, float]) -> list[ResolvedPush]:
     """Turn the scenario's push entries into sampled profiles.
 
     ``energy_gamma`` pushes: the l2 energy E x gamma_certified of the robot's robust
     controller (Theorem 1 optimum) on ``axis``; for a push at a link the energy refers to
-    the LIPM-equivalent force (the physical force is divided by z_point / z_CoM).
+    the LIPM-equivalent force (the physical force is divided by z_point / z_CoM). With
+    ``direction_deg`` instead of ``axis`` the unit is the direction's gamma(theta)
+    (:func:`wholebody.disturbances.direction_gamma`) and a worst case is
+    :class:`~wholebody.disturbances.DirectionalWorstCaseProfile`.
     """
     synth: dict = {}
     out = []
@@ -127,6 +142,24 @@ def resolve_pushes(scenario: Scenario, params: RobotParams, n_steps: int, dt_s: 
                 profile = RectangleProfile(spec.start_s, spec.duration_s, spec.force_n)
             else:
                 profile = HalfSineProfile(spec.start_s, spec.duration_s, spec.force_n)
+        elif spec.direction_deg is not None:
+            result = _same_gain_on_both_axes(params, synth, f"{field}.direction_deg")
+            gamma = direction_gamma(float(synth["x"].gamma_certified), float(synth["y"].gamma_certified),
+                                    spec.direction_deg)
+            target = spec.energy_gamma * gamma
+            scale = lipm_equivalent_scale(point_height_m[spec.link], params.com_height_m)
+            physical = target / scale
+            if spec.profile == "worst_case":
+                from ..lipm import discretize
+                from ..synthesis import worst_case_disturbance
+
+                shape = worst_case_disturbance(result.K, discretize(params), 1.0)
+                profile = DirectionalWorstCaseProfile(spec.start_s, shape, physical, spec.direction_deg, dt_s)
+            else:
+                amplitude = physical / unit_shape_energy(spec.profile, spec.duration_s, dt_s)
+                cls = RectangleProfile if spec.profile == "rectangle" else HalfSineProfile
+                profile = cls(spec.start_s, spec.duration_s,
+                              tuple(amplitude * np.asarray(horizontal_unit(spec.direction_deg))))
         else:
             result = _robust_gain(params, spec.axis, synth)
             gamma = float(result.gamma_certified)

@@ -11,6 +11,7 @@ ground: {friction: 1.0}      # Coulomb friction of the feet on the floor (defaul
 pushes:
   - {start_s: 1.0, duration_s: 0.1, force_n: [0, 110, 0], profile: rectangle}   # link: torso_2_link
   - {start_s: 1.0, axis: y, energy_gamma: 0.9, profile: worst_case}
+  - {start_s: 1.0, direction_deg: 45, energy_gamma: 0.9, profile: worst_case}
 sensing: {estimator: oracle, noise: none, delay_ms: 0}     # issue 12 (wholebody.sensing)
 model_error: {mass_scale: 1.0, com_height_scale: 1.0, com_offset_m: [0.0, 0.0]}
 payload: {mass_kg: 0.0, offset_m: [0.0, 0.0, 0.0]}
@@ -32,7 +33,11 @@ none): an unknown option or a bad value is rejected as ``controller_options.KEY:
 
 Every push gives exactly one of ``force_n`` (a 3-vector in the world frame [N]) or
 ``energy_gamma`` (an l2 energy in units of the robot's certified gamma on ``axis``, paper
-(13)-(16)). ``duration_s`` is required for rectangle / half_sine and not allowed for
+(13)-(16)). Instead of ``axis``, an energy push may give ``direction_deg`` (horizontal, 0 = +x,
+90 = +y): the force acts along (cos, sin) and ``energy_gamma`` is in units of the direction's
+certified gamma(theta) = min(gamma_x / |cos|, gamma_y / |sin|)
+(:func:`wholebody.disturbances.direction_gamma`); with ``worst_case`` the profile is (16) along
+that direction. ``duration_s`` is required for rectangle / half_sine and not allowed for
 worst_case (which lasts until its impulse response has decayed). Unknown keys, wrong types,
 NaN/inf and out-of-range values are rejected; :func:`scenario_error` turns pydantic's error
 into one :class:`~wholebody.exceptions.ScenarioError` naming the field and what is allowed.
@@ -122,6 +127,7 @@ class PushSpec(BaseModel):
     axis: Optional[Literal["x", "y"]] = None
     energy_gamma: Optional[float] = Field(default=None, gt=0.0)
     link: Optional[str] = Field(default=None, min_length=1)
+    direction_deg: Optional[float] = Field(default=None, ge=-360.0, le=360.0)
 
     @field_validator("force_n", mode="before")
     @classmethod
@@ -144,11 +150,15 @@ class PushSpec(BaseModel):
                                  f"{', '.join(FORCE_PROFILES)}")
             if self.axis is not None:
                 raise ValueError("axis: only allowed with energy_gamma (force_n gives the direction)")
+            if self.direction_deg is not None:
+                raise ValueError("direction_deg: only allowed with energy_gamma (force_n gives the direction)")
             if self.duration_s is None:
                 raise ValueError("duration_s: is required with force_n (a number > 0)")
         else:
-            if self.axis is None:
-                raise ValueError("axis: is required with energy_gamma (allowed: x, y)")
+            if self.axis is not None and self.direction_deg is not None:
+                raise ValueError("direction_deg: give either axis or direction_deg, not both")
+            if self.axis is None and self.direction_deg is None:
+                raise ValueError("axis: is required with energy_gamma (allowed: x, y), or direction_deg instead")
             if self.profile == "worst_case" and self.duration_s is not None:
                 raise ValueError("duration_s: not allowed for profile worst_case (it lasts until the "
                                  "impulse response has decayed)")

@@ -241,7 +241,8 @@ def push_summary(rp: Any, dt_s: float, scale: float | None, applied: bool) -> di
     }
     if rp.spec.energy_gamma is not None:
         delivered = e2 * (scale if scale is not None else 1.0)
-        row.update(axis=rp.spec.axis, energy_gamma=rp.spec.energy_gamma, gamma_certified=rp.gamma_certified,
+        row.update(axis=rp.spec.axis, direction_deg=rp.spec.direction_deg,  # gamma(theta) with a direction
+                   energy_gamma=rp.spec.energy_gamma, gamma_certified=rp.gamma_certified,
                    energy_target_l2=rp.energy_target_l2,
                    # < 1 when the run (or a fall) ended before the push did: a worst case (16)
                    # puts its energy at its end, so a cut push is a much weaker push
