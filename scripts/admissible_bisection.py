@@ -13,6 +13,12 @@ local pool, or ``--scheduler`` Dask), stored in ``OUT/results.parquet``: cases a
 so rerunning the script after an interruption replays stored rounds instantly. The bracket starts
 at [0, --max-force]; if --max-force passes, the result is reported as a lower bound.
 
+``--profile worst_case`` bisects the energy of the worst-case push (16) along each direction
+instead, in units of the direction's certified gamma(theta) = min(gamma_x/|cos|, gamma_y/|sin|)
+(:func:`wholebody.disturbances.direction_gamma`; ``direction_deg`` on the scenario's energy push),
+on [0, --max-energy-gamma] to --resolution-gamma; the push lasts ~3.1 s from --push-start, so give
+--duration >= push start + 3.1 s + the time a fall takes (e.g. 4.6 with the push at 0.3).
+
 The table (stdout, and ``--md FILE``) reports, per controller and direction, the bracket
 [largest pass, smallest fail] in N, the pass as energy_l2 in the paper's sense
 (``||f||_2 = F sqrt(duration / 1 ms)`` for a rectangle, taken from the run summary), and
@@ -37,6 +43,7 @@ from wholebody.campaign.executor import run_cases
 from wholebody.campaign.store import ResultStore, grid_column_type
 
 GRID = ("controller", "pushes.0.direction_deg", "pushes.0.magnitude_n")
+WORST_CASE_GRID = ("controller", "pushes.0.direction_deg", "pushes.0.energy_gamma")
 
 
 @dataclass
@@ -80,8 +87,11 @@ def gamma_certified_of(robot: str, axis: str) -> float:
 
 
 def base_scenario(args: argparse.Namespace) -> dict:
-    push = {"start_s": args.push_start, "duration_s": args.push_duration, "profile": args.profile,
-            "force_n": [0.0, 0.0, 0.0]}
+    if args.profile == "worst_case":
+        push = {"start_s": args.push_start, "profile": "worst_case", "direction_deg": 0.0, "energy_gamma": 1.0}
+    else:
+        push = {"start_s": args.push_start, "duration_s": args.push_duration, "profile": args.profile,
+                "force_n": [0.0, 0.0, 0.0]}
     if args.link:
         push["link"] = args.link
     base = {"robot": args.robot, "controller": "rigid", "duration_s": args.duration,
@@ -92,7 +102,9 @@ def base_scenario(args: argparse.Namespace) -> dict:
 
 
 def make_case(base: dict, ctrl: str, direction: float, magnitude: float, index: int) -> Case:
-    grid_values = (("controller", ctrl), ("pushes.0.direction_deg", direction), ("pushes.0.magnitude_n", magnitude))
+    """``magnitude``: the force [N], or for a worst-case base push its energy_gamma."""
+    key = "pushes.0.energy_gamma" if base["pushes"][0].get("profile") == "worst_case" else "pushes.0.magnitude_n"
+    grid_values = (("controller", ctrl), ("pushes.0.direction_deg", direction), (key, magnitude))
     scenario = build_scenario(base, grid_values)
     return Case(case_id=case_id(scenario), index=index, grid_values=grid_values, scenario=scenario)
 
@@ -108,7 +120,11 @@ def main() -> int:
     parser.add_argument("--duration", type=float, default=3.0, help="scenario duration [s]")
     parser.add_argument("--push-start", type=float, default=1.0)
     parser.add_argument("--push-duration", type=float, default=0.1)
-    parser.add_argument("--profile", default="rectangle")
+    parser.add_argument("--profile", default="rectangle", help="rectangle | half_sine | worst_case (16)")
+    parser.add_argument("--max-energy-gamma", type=float, default=8.0,
+                        help="worst_case: upper end of the bracket [gamma(theta)]")
+    parser.add_argument("--resolution-gamma", type=float, default=0.05,
+                        help="worst_case: stop when the bracket is this narrow [gamma(theta)]")
     parser.add_argument("--link", default=None, help="push point link (default: the CoM)")
     parser.add_argument("--engine", default="pybullet", help="physics engine of the runs (pybullet | mujoco)")
     parser.add_argument("--workers", type=int, default=2)
@@ -120,8 +136,12 @@ def main() -> int:
     controllers = [c.strip() for c in args.controllers.split(",") if c.strip()]
     directions = [float(d) for d in args.directions.split(",")]
     base = base_scenario(args)
-    store = ResultStore(args.out, {"controller": grid_column_type(controllers),
-                                   "pushes.0.direction_deg": "float64", "pushes.0.magnitude_n": "float64"})
+    worst = args.profile == "worst_case"
+    max_probe = args.max_energy_gamma if worst else args.max_force
+    resolution = args.resolution_gamma if worst else args.resolution
+    unit = "gamma(theta)" if worst else "N"
+    store = ResultStore(args.out, {"controller": grid_column_type(controllers), "pushes.0.direction_deg": "float64",
+                                   ("pushes.0.energy_gamma" if worst else "pushes.0.magnitude_n"): "float64"})
     brackets = {(c, d, crit): Bracket() for c in controllers for d in directions for crit in ("inside", "survived")}
     gammas = {axis: gamma_certified_of(args.robot, axis) for axis in ("x", "y")}
     t0 = time.perf_counter()
@@ -136,7 +156,7 @@ def main() -> int:
     for round_k in range(args.iterations + 1):
         probes: dict[tuple[str, float, float], list[tuple[str, float, str]]] = {}
         for (ctrl, direction, crit), br in brackets.items():
-            mag = br.next_probe(args.max_force, args.resolution)
+            mag = br.next_probe(max_probe, resolution)
             if mag is not None:
                 probes.setdefault((ctrl, direction, mag), []).append((ctrl, direction, crit))
         if not probes:
@@ -166,17 +186,20 @@ def main() -> int:
         client.close()
         cluster.close()
 
+    shape = "worst case (16)" if worst else f"{args.profile} {args.push_duration} s"
     lines = [
-        f"Admissible push per controller and direction: robot `{args.robot}`, standing, {args.profile} "
-        f"{args.push_duration} s at {'`' + args.link + '`' if args.link else 'the CoM'}, start {args.push_start} s, "
-        f"scenario {args.duration} s; bisection on the magnitude in [0, {args.max_force:g}] N to {args.resolution:g} N "
-        f"or {args.iterations} rounds. Bracket = [largest pass, smallest fail] N (`>=`: the upper end passed; "
+        f"Admissible push per controller and direction: robot `{args.robot}`, engine {args.engine}, standing, {shape} "
+        f"at {'`' + args.link + '`' if args.link else 'the CoM'}, start {args.push_start} s, "
+        f"scenario {args.duration} s; bisection on the {'energy' if worst else 'magnitude'} in [0, {max_probe:g}] {unit} "
+        f"to {resolution:g} {unit} "
+        f"or {args.iterations} rounds. Bracket = [largest pass, smallest fail] {unit} (`>=`: the upper end passed; "
         f"a run that raised counts as a failure of both criteria and is listed in the last column). "
         f"energy_l2 of the largest pass from the run summary; /gamma: divided by gamma_certified of the robust "
         f"controller on the push axis (x: {gammas['x']:.4g}, y: {gammas['y']:.4g}; axis-aligned directions only). "
         f"{n_runs} runs, {time.perf_counter() - t0:.0f} s.",
         "",
-        "| controller | direction [deg] | ZMP strictly inside [N] | energy_l2 | /gamma | survived (no fall) [N] | energy_l2 | /gamma | runs that raised [N] |",
+        f"| controller | direction [deg] | ZMP strictly inside [{unit}] | energy_l2 | /gamma | survived (no fall) [{unit}] "
+        f"| energy_l2 | /gamma | runs that raised [{unit}] |",
         "|---|---|---|---|---|---|---|---|---|",
     ]
     for ctrl in controllers:

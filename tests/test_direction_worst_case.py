@@ -13,7 +13,7 @@ from wholebody.campaign.case import build_scenario, push_direction_deg
 from wholebody.campaign.case import expand
 from wholebody.campaign.executor import run_cases, store_for
 from wholebody.campaign.spec import parse_campaign
-from wholebody.campaign.summaries import case_views, survival_table
+from wholebody.campaign.summaries import case_views, survival_table, write_summaries
 from wholebody.disturbances import (DirectionalWorstCaseProfile, direction_gamma, energy_l2, horizontal_unit,
                                     sample_profile)
 from wholebody.exceptions import ParameterError
@@ -137,3 +137,11 @@ def test_campaign_direction_grid_keeps_the_energy_push(tmp_path):
     for direction in (45.0, 300.0):
         assert table[direction]["inside"].energy == pytest.approx(0.5, rel=1e-9)
         assert table[direction]["inside"].first_failure == pytest.approx(1.1, rel=1e-9)
+
+
+    write_summaries(tmp_path)
+    md = (tmp_path / "summary.md").read_text()
+    row = next(line for line in md.splitlines() if line.startswith("| robust | 45 | "))
+    cells = [c.strip() for c in row.strip("|").split("|")]
+    assert cells[5] == "0.5"  # ZMP inside, in units of gamma(45 deg)
+    assert float(cells[2]) == pytest.approx(0.5 * direction_gamma(892.0, 486.5, 45.0), rel=1e-3)  # energy_l2

@@ -209,7 +209,7 @@ def write_summaries(out_dir: str | Path) -> list[Path]:
         _plot_axis(plt, per_axis, path)
         written.append(path)
     md = out_dir / "summary.md"
-    md.write_text(markdown_summary(rows, l2, per_axis))
+    md.write_text(markdown_summary(rows, l2, per_axis, gamma))
     written.append(md)
     return written
 
@@ -229,8 +229,10 @@ def _per_axis(gamma: dict[str, dict[float, dict[str, Admissible]]]) -> dict[str,
     return out
 
 
-def markdown_summary(rows: list[dict[str, Any]], l2: dict, per_axis: dict) -> str:
-    """The Markdown summary: counts per controller, admissible energies per direction and axis."""
+def markdown_summary(rows: list[dict[str, Any]], l2: dict, per_axis: dict, gamma: dict | None = None) -> str:
+    """The Markdown summary: counts per controller, admissible energies per direction and axis
+    (per direction also in units of gamma when ``gamma``, the ``units="gamma"`` table, has them:
+    gamma_certified of the push, gamma(theta) for a push along ``direction_deg``)."""
     lines = ["# Campaign summary", ""]
     counts: dict[str, dict[str, int]] = {}
     for row in rows:
@@ -249,12 +251,15 @@ def markdown_summary(rows: list[dict[str, Any]], l2: dict, per_axis: dict) -> st
         lines += ["", "## Admissible push energy per direction (energy_l2 of the summary)", "",
                   "Largest tested energy with every smaller tested energy passing; `>=`: nothing failed "
                   "(lower bound), `<`: the smallest tested energy failed.", "",
-                  "| controller | direction [deg] | ZMP strictly inside | survived (no fall) | tested |",
-                  "|---|---|---|---|---|"]
+                  "| controller | direction [deg] | ZMP strictly inside | survived (no fall) | tested "
+                  "| inside [gamma] | survived [gamma] |",
+                  "|---|---|---|---|---|---|---|"]
         for ctrl, by_dir in sorted(l2.items()):
             for direction, adm in by_dir.items():
+                in_gamma = ((gamma or {}).get(ctrl) or {}).get(direction)
+                cells = ([in_gamma["inside"].text(), in_gamma["survived"].text()] if in_gamma else ["-", "-"])
                 lines.append(f"| {ctrl} | {direction:g} | {adm['inside'].text()} | {adm['survived'].text()} "
-                             f"| {adm['inside'].n_tested} |")
+                             f"| {adm['inside'].n_tested} | {cells[0]} | {cells[1]} |")
     if per_axis:
         lines += ["", "## Admissible energy in units of gamma_certified (worst direction of each axis)", "",
                   "| controller | axis | ZMP strictly inside [gamma] | survived [gamma] |", "|---|---|---|---|"]
