@@ -19,10 +19,9 @@ import pathlib
 import statistics
 import time
 
-import yaml
-
-from wholebody.scenario.loader import load_scenario_text
+from wholebody.scenario.schema import validate_scenario
 from wholebody.scenario.runner import TalosRun
+from wholebody.yaml_numbers import load_yaml
 
 PARTS = ("physics", "readout", "record", "fall", "sensing", "controller", "ik", "send")
 
@@ -42,10 +41,11 @@ def main() -> None:
     ap.add_argument("--scenario", default="scripts/scenarios/worst_case_y_0p9_gamma.yaml")
     ap.add_argument("--steps", type=int, default=2000)
     args = ap.parse_args()
-    spec = yaml.safe_load(pathlib.Path(args.scenario).read_text())
+    # the project's loader (YAML 1.2 floats: `1e3` is a number, as in `wholebody run`)
+    spec = load_yaml(pathlib.Path(args.scenario).read_text())
     spec["engine"] = args.engine
     spec["duration_s"] = max(float(spec.get("duration_s", 0.0)), args.steps / 1000.0 + 0.01)
-    run = TalosRun(load_scenario_text(yaml.safe_dump(spec)))
+    run = TalosRun(validate_scenario(spec))
     acc = dict.fromkeys(PARTS, 0.0)
     run.backend.step = _timed(acc, "physics", run.backend.step)
     run.backend.set_joint_targets = _timed(acc, "send", run.backend.set_joint_targets)

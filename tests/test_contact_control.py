@@ -134,3 +134,36 @@ def test_force_difference_control_lowers_the_foot_that_should_carry_more():
     off = ForceDifferenceControl(ForceDifferenceConfig(), 900.0, 0.001)
     off.update(True, np.array([0.0, 0.05]), centres, even)
     assert off.z_m == 0.0  # off by default (docs/contact.md: it does not help measurably)
+
+
+def test_contact_stage_takes_its_parts_options_and_composes_the_sole_targets():
+    from wholebody.control.contact_stage import PART_CONFIGS, ContactStage, ContactStageConfig
+
+    options = {"stance_anchor": True, "zmp_lowpass_after_step_hz": 50.0,
+               "force_difference_gain_mps_per_n": 1e-5, "k_zmp": 8.0}
+    cfg = ContactStageConfig.pop_from(options)
+    assert options == {"k_zmp": 8.0}  # only the parts' fields are taken
+    assert [type(getattr(cfg, f)) for f in ("stance_anchor", "zmp_filter", "foot_admittance", "force_difference",
+                                            "distribution", "cop_admittance")] == list(PART_CONFIGS)
+    with pytest.raises(ParameterError, match="controller_options.stance_anchor_delay_s"):
+        ContactStageConfig.pop_from({"stance_anchor_delay_s": 2.0})
+    ref = _Ref()
+    ref.sole_position_m = ref.pos
+    ref.foot_corners_in_sole_m = {s: np.array([[0.1, 0.05, 0], [0.1, -0.05, 0], [-0.1, -0.05, 0], [-0.1, 0.05, 0]])
+                                  for s in ("left", "right")}
+    stage = ContactStage(cfg, mass_kg=90.0, omega0_per_s=3.5, dt_s=0.001)
+    state = SimpleNamespace(left_sole_in_world=_pose(0.001, 0.1), right_sole_in_world=_pose(-0.002, -0.1),
+                            force_left_n=np.array([0.0, 0.0, 600.0]), force_right_n=np.array([0.0, 0.0, 300.0]))
+    stage.reset(ref, state)
+    out = SimpleNamespace(zmp_cmd_in_world_m=np.array([0.0, 0.0]), com_cmd_in_world_m=np.array([0.0, 0.0, 0.9]))
+    for k in range(1, 11):
+        stage.update(k, ref, state, out)
+    soles = stage.sole_targets(10, ref)
+    # the commanded ZMP midway asks for 450 / 450 N: the overloaded left sole rises, the right lowers
+    dz = 0.5 * sum(0.001 * (1.0 - 0.001) ** (10 - i) * 1e-5 * 300.0 for i in range(1, 11))
+    assert soles["left"][2, 3] == pytest.approx(dz, rel=1e-9)
+    assert soles["right"][2, 3] == pytest.approx(-dz, rel=1e-9)
+    assert soles["left"][0, 3] == pytest.approx(0.001) and soles["right"][0, 3] == pytest.approx(-0.002)  # anchored
+    assert stage.last_distribution is None  # wrench_distribution off
+    stage.on_capture_step()
+    assert stage.zmp_filter.alpha == pytest.approx(0.001 / (0.001 + 1.0 / (2.0 * math.pi * 50.0)))

@@ -9,7 +9,10 @@ Per 1 ms step (:meth:`TrackingController.step`):
 3. the inner ZMP loop (:mod:`.inner_loop`) realises u on the position-controlled body: u is
    clamped to the support polygon shrunk by the margin, a momentum observer estimates the
    external force, and the commanded CoM follows the LIPM under u and that force;
-4. the commanded CoM (at the reference height), the sole and trunk targets go to the IK.
+4. the contact stage (:mod:`.contact_stage`, issue 10) turns the planned soles into sole targets
+   (stance anchor, internal-force admittance, wrench distribution, force difference, CoP
+   admittance); it also filters the measured ZMP the inner loop sees and may shrink its polygon;
+5. the commanded CoM (at the reference height), the sole and trunk targets go to the IK.
 
 Standing, once the measured DCM reaches the front or back edge of the support polygon (past the
 LIPM ankle ceiling), a capture step is inserted into the reference
@@ -33,14 +36,8 @@ from ..lipm import discretize
 from .delay_schedule import delay_gains
 from .inner_loop import InnerLoopGains, ZmpInnerLoop
 from .interface import BodyTargets, ControllerContext, MeasuredState
+from .contact_stage import PART_CONFIGS, ContactStage, ContactStageConfig, _pop_config
 from .robust import design_gains
-from .stance_anchor import StanceAnchor, StanceAnchorConfig
-from .foot_admittance import FootAdmittance, FootAdmittanceConfig
-from .force_difference import ForceDifferenceConfig, ForceDifferenceControl
-from .zmp_filter import ZmpFilterConfig, ZmpLowPass
-from .cop_admittance import CopAdmittance, CopAdmittanceConfig
-from .wrench_distribution import (FootRectangle, WrenchDistributionConfig, distribute, share_limits,
-                                  unloading_polygon)
 
 @dataclass(frozen=True)
 class CaptureStepOptions:
@@ -79,9 +76,6 @@ OPTION_NAMES = ("observer_cutoff_hz", "k_z_per_s", "k_zmp", "capture_margin_m", 
                 "guard_trigger", "guard_margin_m", "guard_return_rate_per_s", "guard_hold_s", "guard_force_n",
                 "actuator_lead_s", "align_zmp_error", "delay_schedule", "design_delay_ms",
                 "schedule_gain_scale", "polygon") + STEP_OPTION_NAMES
-PART_CONFIGS = (StanceAnchorConfig, ZmpFilterConfig, FootAdmittanceConfig, ForceDifferenceConfig,
-                WrenchDistributionConfig, CopAdmittanceConfig)
-"""The option dataclasses of the controller parts after the inner loop; their fields are options."""
 OPTION_NAMES = OPTION_NAMES + tuple(f.name for cls in PART_CONFIGS for f in fields(cls))
 
 
@@ -131,21 +125,15 @@ def check_option_types(name: str, options: dict[str, Any]) -> None:
             raise ParameterError(f"controller_options.{key}", f"must be {_TYPE_WORDS[kind]}, got {value!r}")
 
 
-def _pop_config(cls: type, options: dict[str, Any]) -> Any:
-    """``cls`` built from the options that are its fields (removed from ``options``)."""
-    return cls(**{f.name: options.pop(f.name) for f in fields(cls) if f.name in options})
-
-
 class TrackingController:
     """Controller (6) with gain ``name`` on the full body (see module docstring).
 
     Options (scenario ``controller_options`` / keyword arguments): the fields of
-    :class:`~wholebody.control.inner_loop.InnerLoopGains`, of :class:`CaptureStepOptions` and of
-    :class:`~wholebody.control.stance_anchor.StanceAnchorConfig`, of
-    :class:`~wholebody.control.zmp_filter.ZmpFilterConfig`, of
-    :class:`~wholebody.control.foot_admittance.FootAdmittanceConfig` and of
-    :class:`~wholebody.control.force_difference.ForceDifferenceConfig`,
-    and ``polygon``: ``"planned"``
+    :class:`~wholebody.control.inner_loop.InnerLoopGains`, of :class:`CaptureStepOptions`, of the
+    contact stage's six part configs (:data:`~wholebody.control.contact_stage.PART_CONFIGS`:
+    stance anchor, ZMP low-pass, foot admittance, force difference, wrench distribution, CoP
+    admittance), the delay schedule's ``delay_schedule``, ``design_delay_ms``,
+    ``schedule_gain_scale``, and ``polygon``: ``"planned"``
     (default: clamp u into the gait's support region, the feet flat where the plan puts them)
     or ``"measured"`` (the measured contact polygon; the plan when that one is degenerate).
     """
@@ -166,14 +154,8 @@ class TrackingController:
         self._explicit = frozenset(options)
         self._step = _pop_config(CaptureStepOptions, options)
         self.capture_steps: list = []
-        self._anchor_config = _pop_config(StanceAnchorConfig, options)
-        self.stance_anchor: StanceAnchor | None = None
-        self._filter_config = _pop_config(ZmpFilterConfig, options)
-        self._admittance_config = _pop_config(FootAdmittanceConfig, options)
-        self._force_difference_config = _pop_config(ForceDifferenceConfig, options)
-        self._distribution_config = _pop_config(WrenchDistributionConfig, options)
-        self._cop_config = _pop_config(CopAdmittanceConfig, options)
-        self.last_distribution = None
+        self.contact_config = ContactStageConfig.pop_from(options)
+        self.contact: ContactStage | None = None
         try:
             self._gains = InnerLoopGains(**options)
         except ParameterError as exc:
@@ -209,22 +191,20 @@ class TrackingController:
                 self._inner.actuator_lead_s = g.actuator_lead_s
         self._inner.reset(state.com_in_world_m, state.com_vel_in_world_mps)
         self._inner.reference_com_m = self._reference.com_m[0].copy()
-        self.stance_anchor = StanceAnchor(self._anchor_config, self.dt_s)
-        self.stance_anchor.reset(self._reference, state)
-        self._zmp_filter = ZmpLowPass(self._filter_config, self.dt_s)
-        admittance = self._admittance_config
+        config = self.contact_config
         if self.delay_gains is not None and "internal_force_admittance_mps_per_n" not in self._explicit:
             # the internal-force admittance feeds back measured (so delayed) forces too: scheduled
-            admittance = replace(admittance, internal_force_admittance_mps_per_n=(
-                admittance.internal_force_admittance_mps_per_n * self.delay_gains.admittance_scale))
-        self.foot_admittance = FootAdmittance(admittance, params.mass_kg * 9.81, self.dt_s)
-        self.force_difference = ForceDifferenceControl(self._force_difference_config, params.mass_kg * 9.81, self.dt_s)
-        self.cop_admittance = CopAdmittance(self._cop_config, params.mass_kg * 9.81, self.dt_s)
-        self._liftoff_ref: Any = None
+            admittance = config.foot_admittance
+            config = replace(config, foot_admittance=replace(admittance, internal_force_admittance_mps_per_n=(
+                admittance.internal_force_admittance_mps_per_n * self.delay_gains.admittance_scale)))
+        self.contact = ContactStage(config, params.mass_kg, self._omega0, self.dt_s)
+        self.contact.reset(self._reference, state)
         return self._targets(0, np.asarray(state.com_in_world_m, dtype=float)[:2], None)
 
     def step(self, state: MeasuredState) -> BodyTargets:
-        inner = self._inner
+        """One 1 ms step: reference at sample k (a capture step inserted or settled) -> law (6)
+        -> inner ZMP loop -> contact stage (:mod:`.contact_stage`) -> body targets."""
+        inner, contact = self._inner, self.contact
         if inner is None:
             raise ParameterError("controller", "reset() must be called before step()")
         ref = self._reference
@@ -246,27 +226,38 @@ class TrackingController:
         phi = np.array([[ref.com_m[k, 0], ref.com_vel_mps[k, 0]], [ref.com_m[k, 1], ref.com_vel_mps[k, 1]]])
         u_des = self.law.zmp_command(ref.zmp_m[k], phi, x_hat)
         polygon = planned if self._polygon_mode == "planned" else state.support_polygon_in_world_m
-        if self._distribution_config.distribution_unload_polygon and self._distribution_config.wrench_distribution:
-            polygon = self._unloading_polygon(k, ref, polygon)
+        polygon = contact.support_polygon(k, ref, polygon)
         inner.reference_com_m = ref.com_m[k]
-        zmp = self._zmp_filter(state.zmp_in_world_m)
+        zmp = contact.filter_zmp(state.zmp_in_world_m)
         try:
             out = inner.step(u_des, zmp, c, cd, polygon)
         except ParameterError:  # measured polygon degenerate (a foot tipping on an edge): use the plan
             out = inner.step(u_des, zmp, c, cd, planned)
         self.last = out
-        self.stance_anchor.update(k, ref, state)
-        self.foot_admittance.update(k, ref, state)
-        kk = min(k, ref.n - 1)
-        centres = {side: self._sole_centre(ref, side, k) for side in ("left", "right")}
-        double = bool(ref.in_contact["left"][kk] and ref.in_contact["right"][kk])
-        dist = self._distribute(kk, ref, out) if self._distribution_config.wrench_distribution else None
-        self.force_difference.update(double, out.zmp_cmd_in_world_m, centres, state,
-                                     None if dist is None else dist.feet["left"].normal_force_n
-                                     / (dist.feet["left"].normal_force_n + dist.feet["right"].normal_force_n))
-        self.cop_admittance.update(double, None if dist is None else
-                                   {s: dist.feet[s].cop_in_world_m for s in ("left", "right")}, state)
+        contact.update(k, ref, state, out)
         return self._targets(k, out.com_cmd_in_world_m, out.zmp_cmd_in_world_m)
+
+    # the contact parts, as attributes of the controller (tests and scripts read them)
+    @property
+    def stance_anchor(self) -> Any:
+        return None if self.contact is None else self.contact.stance_anchor
+
+    @property
+    def foot_admittance(self) -> Any:
+        return None if self.contact is None else self.contact.foot_admittance
+
+    @property
+    def force_difference(self) -> Any:
+        return None if self.contact is None else self.contact.force_difference
+
+    @property
+    def cop_admittance(self) -> Any:
+        return None if self.contact is None else self.contact.cop_admittance
+
+    @property
+    def last_distribution(self) -> Any:
+        """The last step's wrench distribution (None with ``wrench_distribution`` off)."""
+        return None if self.contact is None else self.contact.last_distribution
 
     def _ref_cache(self, ref: Any) -> dict:
         """Values derived from the reference ``ref`` (dropped when the reference changes: a
@@ -288,56 +279,6 @@ class TrackingController:
         if polygon is None:
             polygon = cache[key] = ref.support_polygon(k)
         return polygon
-
-    def _sole_centre(self, ref: Any, side: str, k: int) -> np.ndarray:
-        """Centre of the ``side`` sole's corners in the world at sample ``k`` of the plan."""
-        key = ("centre", side, ref.sole_position_m[side][min(k, ref.n - 1)].tobytes())
-        cache = self._ref_cache(ref)
-        centre = cache.get(key)
-        if centre is None:
-            T = ref.sole_pose(side, k)
-            centre = cache[key] = T[:3, :3] @ ref.foot_corners_in_sole_m[side].mean(axis=0) + T[:3, 3]
-        return centre
-
-    def _share_limits(self, kk: int, ref: Any) -> dict:
-        """The distribution's share limits at sample kk (ramps before each planned lift-off)."""
-        if self._liftoff_ref is not ref:  # per side, per sample: the next planned lift-off sample (-1: none)
-            self._liftoff_ref, self._liftoff = ref, {}
-            for side in ("left", "right"):
-                c = np.asarray(ref.in_contact[side], dtype=bool)
-                nxt = np.full(len(c), -1, dtype=int)
-                j = -1
-                for i in range(len(c) - 1, -1, -1):
-                    if i + 1 < len(c) and c[i] and not c[i + 1]:
-                        j = i + 1
-                    nxt[i] = j if c[i] else -1
-                self._liftoff[side] = nxt
-        contact = {s: bool(ref.in_contact[s][kk]) for s in ("left", "right")}
-        lo = {s: (None if self._liftoff[s][kk] < 0 else self._liftoff[s][kk] * self.dt_s) for s in ("left", "right")}
-        return share_limits(kk * self.dt_s, lo, contact, self._distribution_config)
-
-    def _unloading_polygon(self, k: int, ref: Any, polygon: np.ndarray) -> np.ndarray:
-        kk = min(k, ref.n - 1)
-        limits = self._share_limits(kk, ref)
-        if min(limits.values()) >= 1.0 or not (ref.in_contact["left"][kk] and ref.in_contact["right"][kk]):
-            return polygon
-        corners = {}
-        for side in ("left", "right"):
-            T = ref.sole_pose(side, k)
-            corners[side] = (ref.foot_corners_in_sole_m[side] @ T[:3, :3].T + T[:3, 3])[:, :2]
-        return unloading_polygon(corners, limits)
-
-    def _distribute(self, kk: int, ref: Any, out: Any):
-        """The wrench distribution (:mod:`.wrench_distribution`) of the commanded ZMP at sample kk:
-        F_z = m g, F_t = m omega0^2 (c_cmd - u) (the LIPM's contact force), the planned feet, the
-        share limits ramping to 0 before each foot's next planned lift-off."""
-        limits = self._share_limits(kk, ref)
-        rects = {s: FootRectangle.from_corners(ref.sole_pose(s, kk), ref.foot_corners_in_sole_m[s])
-                 for s in ("left", "right")}
-        u = np.asarray(out.zmp_cmd_in_world_m, dtype=float)
-        f_t = self._mass_kg * self._omega0**2 * (np.asarray(out.com_cmd_in_world_m, dtype=float)[:2] - u[:2])
-        self.last_distribution = distribute(self._mass_kg * 9.81, u, f_t, rects, limits, self._distribution_config)
-        return self.last_distribution
 
     @property
     def planned_contact(self) -> dict | None:
@@ -380,19 +321,12 @@ class TrackingController:
         # the measured ZMP of a fresh stance chatters between the feet (contact flicker, 20-120 mm
         # from one ms to the next); the ZMP servo would feed that into the commanded CoM
         self._inner.k_zmp = 0.0
-        self._zmp_filter.on_capture_step()  # issue 10: and the flicker would make the loop chatter
+        self.contact.on_capture_step()  # issue 10: and the flicker would make the loop chatter
         return self._reference
 
     def _targets(self, k: int, com_xy: np.ndarray, zmp_cmd: np.ndarray | None) -> BodyTargets:
         ref = self._reference
-        soles = {}
-        for side in ("left", "right"):
-            T = self.stance_anchor.sole_target(side, k, ref)
-            T[:2, 3] += self.foot_admittance.offset_m(side)
-            T[2, 3] += self.force_difference.offset_m(side)
-            if self._cop_config.cop_admittance_rad_per_m_s != 0.0:
-                T[:3, :3] = T[:3, :3] @ self.cop_admittance.rotation(side)
-            soles[side] = T
+        soles = self.contact.sole_targets(k, ref)
         return BodyTargets(
             com_in_world_m=np.array([com_xy[0], com_xy[1], ref.com_height_m]),
             left_sole_in_world=soles["left"],

@@ -1,0 +1,204 @@
+"""The contact stage of the controller (issue 10): everything between the inner ZMP loop and the
+sole targets, in one object.
+
+:class:`~wholebody.control.tracking_controller.TrackingController` runs, per 1 ms step,
+reference -> tracking law (6) -> inner ZMP loop (:mod:`.inner_loop`) -> this stage -> body
+targets. The stage holds six parts, each in its own module with its own frozen option dataclass
+(the fields are the scenario's ``controller_options`` keys, :data:`PART_CONFIGS`):
+
+- :mod:`.stance_anchor`: the stance soles' targets at their measured poses (start, touch-downs);
+- :mod:`.zmp_filter`: the low-pass on the measured ZMP the inner loop sees (after a capture step);
+- :mod:`.foot_admittance`: horizontal sole offsets driving the tangential internal force to zero;
+- :mod:`.force_difference`: vertical sole offsets tracking a normal-force split (Kajita 2010);
+- :mod:`.wrench_distribution`: the commanded ZMP and the LIPM's contact force distributed to the
+  feet (share limits ramping down before each planned lift-off; optionally the polygon the inner
+  loop clamps into shrunk toward the loaded foot while unloading);
+- :mod:`.cop_admittance`: per-foot sole rotations tracking the distributed CoPs.
+
+The stage never changes the inner loop's job (the total ZMP); it only turns the planned sole
+poses into sole targets. Pure numpy: no simulator import.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field, fields
+from typing import Any
+
+import numpy as np
+
+from .cop_admittance import CopAdmittance, CopAdmittanceConfig
+from .foot_admittance import FootAdmittance, FootAdmittanceConfig
+from .force_difference import ForceDifferenceConfig, ForceDifferenceControl
+from .interface import MeasuredState
+from .stance_anchor import StanceAnchor, StanceAnchorConfig
+from .wrench_distribution import (Distribution, FootRectangle, WrenchDistributionConfig, distribute,
+                                  share_limits, unloading_polygon)
+from .zmp_filter import ZmpFilterConfig, ZmpLowPass
+
+SIDES = ("left", "right")
+
+PART_CONFIGS = (StanceAnchorConfig, ZmpFilterConfig, FootAdmittanceConfig, ForceDifferenceConfig,
+                WrenchDistributionConfig, CopAdmittanceConfig)
+"""The option dataclasses of the controller parts after the inner loop; their fields are options."""
+
+GRAVITY_MPS2 = 9.81
+"""The g of the parts' weight m g (the controller's model, not the simulator's)."""
+
+
+def _pop_config(cls: type, options: dict[str, Any]) -> Any:
+    """``cls`` built from the options that are its fields (removed from ``options``)."""
+    return cls(**{f.name: options.pop(f.name) for f in fields(cls) if f.name in options})
+
+
+@dataclass(frozen=True)
+class ContactStageConfig:
+    """The six parts' option dataclasses (:data:`PART_CONFIGS`, in that order)."""
+
+    stance_anchor: StanceAnchorConfig = field(default_factory=StanceAnchorConfig)
+    zmp_filter: ZmpFilterConfig = field(default_factory=ZmpFilterConfig)
+    foot_admittance: FootAdmittanceConfig = field(default_factory=FootAdmittanceConfig)
+    force_difference: ForceDifferenceConfig = field(default_factory=ForceDifferenceConfig)
+    distribution: WrenchDistributionConfig = field(default_factory=WrenchDistributionConfig)
+    cop_admittance: CopAdmittanceConfig = field(default_factory=CopAdmittanceConfig)
+
+    @classmethod
+    def pop_from(cls, options: dict[str, Any]) -> "ContactStageConfig":
+        """The config from the options that are fields of a part (removed from ``options``);
+        each part validates its own fields (one-line ``controller_options.KEY`` errors), in the
+        order of :data:`PART_CONFIGS`."""
+        return cls(*(_pop_config(part, options) for part in PART_CONFIGS))
+
+
+class ContactStage:
+    """The contact parts of the module docstring, for one run.
+
+    Per step, in this order: :meth:`support_polygon` (the polygon the inner loop clamps into),
+    :meth:`filter_zmp` (the measured ZMP it sees), then, with the inner loop's output,
+    :meth:`update`, and :meth:`sole_targets`. :meth:`on_capture_step` when the controller inserts
+    a capture step."""
+
+    def __init__(self, config: ContactStageConfig, mass_kg: float, omega0_per_s: float, dt_s: float) -> None:
+        self.config = config
+        self.dt_s = float(dt_s)
+        self._mass_kg = float(mass_kg)
+        self._omega0 = float(omega0_per_s)
+        weight_n = mass_kg * GRAVITY_MPS2
+        self.stance_anchor = StanceAnchor(config.stance_anchor, self.dt_s)
+        self.zmp_filter = ZmpLowPass(config.zmp_filter, self.dt_s)
+        self.foot_admittance = FootAdmittance(config.foot_admittance, weight_n, self.dt_s)
+        self.force_difference = ForceDifferenceControl(config.force_difference, weight_n, self.dt_s)
+        self.cop_admittance = CopAdmittance(config.cop_admittance, weight_n, self.dt_s)
+        self.last_distribution: Distribution | None = None
+        self._rotate_soles = config.cop_admittance.cop_admittance_rad_per_m_s != 0.0
+        self._cache_ref: Any = None
+        self._cache: dict = {}
+        self._liftoff_ref: Any = None
+        self._liftoff: dict[str, np.ndarray] = {}
+
+    # ------------------------------------------------------------------ per run / per event
+    def reset(self, ref: Any, state: MeasuredState) -> None:
+        """At the start: the stance anchor takes the measured soles (the settled start)."""
+        self.stance_anchor.reset(ref, state)
+
+    def on_capture_step(self) -> None:
+        """A capture step was inserted: the ZMP low-pass switches to its after-step cut-off."""
+        self.zmp_filter.on_capture_step()
+
+    # ------------------------------------------------------------------ per step
+    def filter_zmp(self, zmp_in_world_m: np.ndarray) -> np.ndarray:
+        """The measured ZMP (x, y) the inner loop sees (:mod:`.zmp_filter`)."""
+        return self.zmp_filter(zmp_in_world_m)
+
+    def support_polygon(self, k: int, ref: Any, polygon: np.ndarray) -> np.ndarray:
+        """The polygon the inner loop clamps u into: ``polygon``, or with
+        ``distribution_unload_polygon`` (and the distribution on) shrunk toward the loaded foot
+        while the other unloads before a planned lift-off (:func:`.wrench_distribution.unloading_polygon`)."""
+        cfg = self.config.distribution
+        if not (cfg.distribution_unload_polygon and cfg.wrench_distribution):
+            return polygon
+        kk = min(k, ref.n - 1)
+        limits = self._share_limits(kk, ref)
+        if min(limits.values()) >= 1.0 or not (ref.in_contact["left"][kk] and ref.in_contact["right"][kk]):
+            return polygon
+        corners = {}
+        for side in SIDES:
+            T = ref.sole_pose(side, k)
+            corners[side] = (ref.foot_corners_in_sole_m[side] @ T[:3, :3].T + T[:3, 3])[:, :2]
+        return unloading_polygon(corners, limits)
+
+    def update(self, k: int, ref: Any, state: MeasuredState, inner_output: Any) -> None:
+        """Advance the parts at sample ``k`` with the measured state and the inner loop's output
+        (commanded ZMP and CoM): anchor, internal-force admittance, distribution, force
+        difference, CoP admittance."""
+        self.stance_anchor.update(k, ref, state)
+        self.foot_admittance.update(k, ref, state)
+        kk = min(k, ref.n - 1)
+        centres = {side: self._sole_centre(ref, side, k) for side in SIDES}
+        double = bool(ref.in_contact["left"][kk] and ref.in_contact["right"][kk])
+        dist = self._distribute(kk, ref, inner_output) if self.config.distribution.wrench_distribution else None
+        self.force_difference.update(double, inner_output.zmp_cmd_in_world_m, centres, state,
+                                     None if dist is None else dist.feet["left"].normal_force_n
+                                     / (dist.feet["left"].normal_force_n + dist.feet["right"].normal_force_n))
+        self.cop_admittance.update(double, None if dist is None else
+                                   {s: dist.feet[s].cop_in_world_m for s in SIDES}, state)
+
+    def sole_targets(self, k: int, ref: Any) -> dict[str, np.ndarray]:
+        """Per side the 4x4 sole target in the world at sample ``k``: the (anchored) plan, plus
+        the admittance's horizontal and the force difference's vertical offsets, times the CoP
+        admittance's rotation."""
+        soles = {}
+        for side in SIDES:
+            T = self.stance_anchor.sole_target(side, k, ref)
+            T[:2, 3] += self.foot_admittance.offset_m(side)
+            T[2, 3] += self.force_difference.offset_m(side)
+            if self._rotate_soles:
+                T[:3, :3] = T[:3, :3] @ self.cop_admittance.rotation(side)
+            soles[side] = T
+        return soles
+
+    # ------------------------------------------------------------------ helpers
+    def _ref_cache(self, ref: Any) -> dict:
+        """Values derived from the reference ``ref`` (dropped when the reference changes: a
+        capture step or a settle replaces it; bounded, a walk visits many sole positions)."""
+        if self._cache_ref is not ref or len(self._cache) > 512:
+            self._cache_ref, self._cache = ref, {}
+        return self._cache
+
+    def _sole_centre(self, ref: Any, side: str, k: int) -> np.ndarray:
+        """Centre of the ``side`` sole's corners in the world at sample ``k`` of the plan."""
+        key = (side, ref.sole_position_m[side][min(k, ref.n - 1)].tobytes())
+        cache = self._ref_cache(ref)
+        centre = cache.get(key)
+        if centre is None:
+            T = ref.sole_pose(side, k)
+            centre = cache[key] = T[:3, :3] @ ref.foot_corners_in_sole_m[side].mean(axis=0) + T[:3, 3]
+        return centre
+
+    def _share_limits(self, kk: int, ref: Any) -> dict:
+        """The distribution's share limits at sample kk (ramps before each planned lift-off)."""
+        if self._liftoff_ref is not ref:  # per side, per sample: the next planned lift-off sample (-1: none)
+            self._liftoff_ref, self._liftoff = ref, {}
+            for side in SIDES:
+                c = np.asarray(ref.in_contact[side], dtype=bool)
+                nxt = np.full(len(c), -1, dtype=int)
+                j = -1
+                for i in range(len(c) - 1, -1, -1):
+                    if i + 1 < len(c) and c[i] and not c[i + 1]:
+                        j = i + 1
+                    nxt[i] = j if c[i] else -1
+                self._liftoff[side] = nxt
+        contact = {s: bool(ref.in_contact[s][kk]) for s in SIDES}
+        lo = {s: (None if self._liftoff[s][kk] < 0 else self._liftoff[s][kk] * self.dt_s) for s in SIDES}
+        return share_limits(kk * self.dt_s, lo, contact, self.config.distribution)
+
+    def _distribute(self, kk: int, ref: Any, out: Any) -> Distribution:
+        """The wrench distribution (:mod:`.wrench_distribution`) of the commanded ZMP at sample kk:
+        F_z = m g, F_t = m omega0^2 (c_cmd - u) (the LIPM's contact force), the planned feet, the
+        share limits ramping to 0 before each foot's next planned lift-off."""
+        limits = self._share_limits(kk, ref)
+        rects = {s: FootRectangle.from_corners(ref.sole_pose(s, kk), ref.foot_corners_in_sole_m[s]) for s in SIDES}
+        u = np.asarray(out.zmp_cmd_in_world_m, dtype=float)
+        f_t = self._mass_kg * self._omega0**2 * (np.asarray(out.com_cmd_in_world_m, dtype=float)[:2] - u[:2])
+        self.last_distribution = distribute(self._mass_kg * GRAVITY_MPS2, u, f_t, rects, limits,
+                                            self.config.distribution)
+        return self.last_distribution
