@@ -103,3 +103,47 @@ def test_signed_margin_on_floats_equals_the_numpy_scalar_code():
     with np.errstate(invalid="ignore", divide="ignore"):
         assert signed_margin((0.5, 0.5), square) == pytest.approx(0.5, abs=0.0)
         assert signed_margin((2.0, 0.5), square) == pytest.approx(-1.0, abs=0.0)
+
+
+def test_signed_margin_on_cached_edges_of_a_read_only_polygon_equals_the_plain_one():
+    rng = np.random.default_rng(4)
+    for _ in range(200):
+        a = np.sort(rng.uniform(0.0, 2.0 * math.pi, 7))
+        poly = np.stack([0.1 * np.cos(a), 0.07 * np.sin(a)], axis=1) + rng.normal(0.0, 0.01, 2)
+        frozen = poly.copy()
+        frozen.setflags(write=False)
+        for p in rng.normal(0.0, 0.1, (5, 2)):  # inside and outside
+            assert signed_margin(p, frozen) == signed_margin(p, poly)
+            assert signed_margin(p, frozen) == signed_margin(p, frozen)  # from the cache
+    assert math.isnan(signed_margin((math.nan, 0.0), frozen))
+
+
+def test_foot_admittance_on_floats_equals_the_2_vector_code():
+    from types import SimpleNamespace
+
+    from wholebody.control.foot_admittance import FootAdmittance, FootAdmittanceConfig
+
+    cfg = FootAdmittanceConfig(internal_force_admittance_mps_per_n=1e-4, internal_force_max_offset_m=0.002)
+    adm = FootAdmittance(cfg, 890.0, 0.001)
+    ref = SimpleNamespace(n=400, in_contact={"left": np.ones(400, bool), "right": np.ones(400, bool)})
+    ref.in_contact["right"][300:] = False
+    off = {"left": np.zeros(2), "right": np.zeros(2)}  # the code before, on 2-vectors
+    rng = np.random.default_rng(5)
+    for k in range(400):
+        fl, fr = rng.normal([10, -30, 400], [20, 20, 50]), rng.normal([-12, 25, 480], [20, 20, 50])
+        adm.update(k, ref, SimpleNamespace(force_left_n=fl, force_right_n=fr))
+        planned = {s: bool(ref.in_contact[s][k]) for s in off}
+        if planned["left"] and planned["right"] and fl[2] > adm._loaded_n and fr[2] > adm._loaded_n:
+            step = cfg.internal_force_admittance_mps_per_n * 0.001 * ((fr[2] * fl[:2] - fl[2] * fr[:2]) / (fl[2] + fr[2]))
+            for side, sign in (("left", 1.0), ("right", -1.0)):
+                o = off[side] + sign * step
+                norm = float(np.hypot(o[0], o[1]))
+                if norm > cfg.internal_force_max_offset_m:
+                    o *= cfg.internal_force_max_offset_m / norm
+                off[side] = o
+        for side in off:
+            if not planned[side]:
+                off[side] *= adm._decay
+        for side in off:
+            assert np.array_equal(adm.offset_m(side), off[side])
+    assert 0.0 < np.hypot(*off["left"]) <= 0.002

@@ -75,6 +75,8 @@ class WholeBodyIK:
             raise RobotModelError("PlaCo and pinocchio see different joints")
         self._placo_q_index = np.array([self.robot.get_joint_offset(n) for n in model.joint_names])
         self._pin_q_index = np.array([model.q_index[n] for n in model.joint_names])
+        # PlaCo orders the joints like pinocchio here: the exchange is then a plain copy
+        self._same_order = bool(np.array_equal(self._placo_q_index, self._pin_q_index))
         # True while PlaCo's kinematics are those of its current state (set_configuration and
         # solve end with update_kinematics): solve then skips its first, identical, update
         self._kinematics_current = False
@@ -109,6 +111,8 @@ class WholeBodyIK:
     def configuration(self) -> np.ndarray:
         """PlaCo's current state as a pinocchio configuration."""
         qp = np.array(self.robot.state.q, dtype=float)
+        if self._same_order and len(qp) == self.model.nq:
+            return qp
         out = np.empty(self.model.nq)
         out[:7] = qp[:7]
         out[self._pin_q_index] = qp[self._placo_q_index]

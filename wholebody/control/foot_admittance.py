@@ -69,17 +69,22 @@ class FootAdmittance:
             return
         kk = min(k, ref.n - 1)
         planned = {s: bool(ref.in_contact[s][kk]) for s in SIDES}
-        fl = np.asarray(state.force_left_n, dtype=float)
-        fr = np.asarray(state.force_right_n, dtype=float)
-        if planned["left"] and planned["right"] and fl[2] > self._loaded_n and fr[2] > self._loaded_n:
-            f_int = (fr[2] * fl[:2] - fl[2] * fr[:2]) / (fl[2] + fr[2])
-            step = cfg.internal_force_admittance_mps_per_n * self.dt_s * f_int
+        # on floats, element by element: the operations of the 2-vector code, without its cost
+        fl0, fl1, fl2 = np.asarray(state.force_left_n, dtype=float)[:3].tolist()
+        fr0, fr1, fr2 = np.asarray(state.force_right_n, dtype=float)[:3].tolist()
+        if planned["left"] and planned["right"] and fl2 > self._loaded_n and fr2 > self._loaded_n:
+            total = fl2 + fr2
+            gain = cfg.internal_force_admittance_mps_per_n * self.dt_s
+            s0, s1 = gain * ((fr2 * fl0 - fl2 * fr0) / total), gain * ((fr2 * fl1 - fl2 * fr1) / total)
+            limit = cfg.internal_force_max_offset_m
             for side, sign in (("left", 1.0), ("right", -1.0)):
-                o = self._offset[side] + sign * step
-                norm = float(np.hypot(o[0], o[1]))
-                if norm > cfg.internal_force_max_offset_m:
-                    o *= cfg.internal_force_max_offset_m / norm
-                self._offset[side] = o
+                a0, a1 = self._offset[side].tolist()
+                o0, o1 = a0 + sign * s0, a1 + sign * s1
+                norm = float(np.hypot(o0, o1))  # numpy's hypot (libm), as before: math.hypot may differ in the last bit
+                if norm > limit:
+                    scale = limit / norm
+                    o0, o1 = o0 * scale, o1 * scale
+                self._offset[side] = np.array((o0, o1))
         for side in SIDES:
             if not planned[side]:
                 self._offset[side] *= self._decay

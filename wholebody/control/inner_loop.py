@@ -34,6 +34,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
+from typing import Any
 
 import numpy as np
 
@@ -172,6 +173,7 @@ class ZmpInnerLoop:
             hull = polygon.clean_vertices(v)
             if margin_m is not None:
                 hull = polygon.shrink(hull, margin_m)
+            hull.setflags(write=False)  # shared by the cache (and signed_margin caches its edges)
             self._hulls[key] = hull
         self._last_hull[margin_m] = (support_polygon_m, key, hull)
         return hull
@@ -188,7 +190,7 @@ class ZmpInnerLoop:
         """Update and return f_hat from the measured ZMP and CoM state (momentum observer)."""
         cd = np.asarray(com_vel_meas_mps, dtype=float)[:2]
         p = np.asarray(zmp_meas_m, dtype=float)[:2]
-        if self._cd_prev is not None and np.all(np.isfinite(p)):
+        if self._cd_prev is not None and _finite2(p):
             cdd = (cd - self._cd_prev) / self.dt_s
             f_raw = self.mass_kg * (self.omega0**2 * (p - np.asarray(com_meas_m, dtype=float)[:2]) + cdd)
             self.f_hat = self.f_hat + self._alpha * (f_raw - self.f_hat)
@@ -260,16 +262,27 @@ class ZmpInnerLoop:
                 self.cd_cmd = -self.gains.guard_return_rate_per_s * (self.c_cmd - ref)
             self.c_cmd = self.c_cmd + self.dt_s * self.cd_cmd
         else:
-            f_used = f_hat if yield_to_force else np.zeros(2)
-            cdd_cmd = self.omega0**2 * (self.c_cmd - u) + f_used / self.mass_kg
-            if np.all(np.isfinite(p)):  # no contact (both feet off the floor): LIPM alone
-                e_p = p - self._u_at_measurement(u)
-                cdd_cmd = cdd_cmd + self.k_zmp * self.omega0**2 * e_p
-                damping = self.k_z * e_p
+            # per axis on floats: the operations of the 2-vector expressions
+            #   cdd = w0^2 (c_cmd - u) + f / m [+ k_zmp w0^2 e_p], cd += T cdd, c += T (cd + k_z e_p)
+            # in the same order (numpy's elementwise float64 arithmetic is IEEE, as Python's)
+            w2, dt, mass = self.omega0**2, self.dt_s, self.mass_kg
+            f0, f1 = f_hat.tolist() if yield_to_force else (0.0, 0.0)
+            c0, c1 = self.c_cmd.tolist()
+            v0, v1 = self.cd_cmd.tolist()
+            u0, u1 = u.tolist()
+            a0, a1 = w2 * (c0 - u0) + f0 / mass, w2 * (c1 - u1) + f1 / mass
+            if _finite2(p):  # no contact (both feet off the floor): LIPM alone
+                um0, um1 = self._u_at_measurement(u).tolist()
+                e0, e1 = float(p[0]) - um0, float(p[1]) - um1
+                kp0, kp1 = _pair(self.k_zmp)
+                kd0, kd1 = _pair(self.k_z)
+                a0, a1 = a0 + kp0 * w2 * e0, a1 + kp1 * w2 * e1
+                d0, d1 = kd0 * e0, kd1 * e1
             else:
-                damping = np.zeros(2)
-            self.cd_cmd = self.cd_cmd + self.dt_s * cdd_cmd
-            self.c_cmd = self.c_cmd + self.dt_s * (self.cd_cmd + damping)
+                d0 = d1 = 0.0
+            v0, v1 = v0 + dt * a0, v1 + dt * a1
+            self.cd_cmd = np.array((v0, v1))
+            self.c_cmd = np.array((c0 + dt * (v0 + d0), c1 + dt * (v1 + d1)))
         com_target = self.c_cmd.copy()
         if self.actuator_lead_s > 0.0:
             com_target = com_target + self.actuator_lead_s * self.cd_cmd
@@ -282,3 +295,17 @@ class ZmpInnerLoop:
             guard_active=bool(guard),
             capturing=bool(capturing),
         )
+
+
+def _finite2(p: np.ndarray) -> bool:
+    """``np.all(np.isfinite(p))`` for a 2-vector, on floats (numpy's reduction costs ~3 us per step)."""
+    return math.isfinite(p[0]) and math.isfinite(p[1])
+
+
+def _pair(gain: Any) -> tuple[float, float]:
+    """A per-axis gain (a number or a 2-vector, as the controller sets it) as two floats."""
+    if isinstance(gain, (int, float)):
+        g = float(gain)
+        return g, g
+    g0, g1 = np.broadcast_to(np.asarray(gain, dtype=float), (2,)).tolist()
+    return g0, g1

@@ -38,6 +38,7 @@ class TrackingLaw:
     def __post_init__(self) -> None:
         object.__setattr__(self, "K_x", tuple(float(v) for v in as_gain(self.K_x)))
         object.__setattr__(self, "K_y", tuple(float(v) for v in as_gain(self.K_y)))
+        object.__setattr__(self, "_gain_arrays", (np.array(self.K_x), np.array(self.K_y)))  # per step: no new arrays
 
     def gain(self, axis: str) -> np.ndarray:
         """K of ``axis`` as an array of shape (2,)."""
@@ -64,4 +65,5 @@ class TrackingLaw:
         phi = np.asarray(com_ref_state, dtype=float).reshape(2, 2)
         x_hat = np.asarray(com_state_meas, dtype=float).reshape(2, 2)
         e = phi - x_hat
-        return np.array([mu[0] - self.gain("x") @ e[0], mu[1] - self.gain("y") @ e[1]])
+        g = self._gain_arrays
+        return np.array([mu[0] - g[0] @ e[0], mu[1] - g[1] @ e[1]])

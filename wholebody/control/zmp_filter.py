@@ -66,7 +66,7 @@ class ZmpLowPass:
 
     def __call__(self, zmp_in_world_m: np.ndarray) -> np.ndarray:
         p = np.asarray(zmp_in_world_m, dtype=float)[:2]
-        if not np.all(np.isfinite(p)):
+        if not (math.isfinite(p[0]) and math.isfinite(p[1])):  # np.all(np.isfinite(p)), on floats
             return p
         if self.alpha == 1.0:
             self._state = p.copy()

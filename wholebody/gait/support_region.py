@@ -55,11 +55,63 @@ def signed_margin(point: tuple[float, float], polygon: np.ndarray) -> float:
     """
     px, py = float(point[0]), float(point[1])
     if isinstance(polygon, np.ndarray):
+        if not polygon.flags.writeable:  # a read-only polygon (the controller's hulls): its edges once
+            edges = _edges_of(polygon)
+            if edges is not None:
+                return _signed_margin_edges(px, py, edges)
         try:  # on Python floats: the same values and operations, without numpy's per-scalar cost
             return _signed_margin(px, py, polygon.tolist())
         except ZeroDivisionError:  # a repeated vertex: numpy's inf / nan for it, as always
             pass
     return _signed_margin(px, py, polygon)
+
+
+_EDGE_CACHE: dict[int, tuple] = {}
+"""id -> (read-only polygon, its edges (ax, ay, ex, ey, length)); the polygon is kept so its id
+stays its own while cached."""
+
+
+def _edges_of(polygon: np.ndarray) -> list | None:
+    """The edges of a read-only polygon (cached), None for a repeated vertex (zero-length edge)."""
+    entry = _EDGE_CACHE.get(id(polygon))
+    if entry is not None and entry[0] is polygon:
+        return entry[1]
+    pts = polygon.tolist()
+    n = len(pts)
+    edges = []
+    for i in range(n):
+        ax, ay = pts[i]
+        bx, by = pts[(i + 1) % n]
+        ex, ey = bx - ax, by - ay
+        length = math.hypot(ex, ey)
+        if length == 0.0:
+            return None
+        edges.append((ax, ay, ex, ey, length))
+    if len(_EDGE_CACHE) > 256:
+        _EDGE_CACHE.clear()
+    _EDGE_CACHE[id(polygon)] = (polygon, edges)
+    return edges
+
+
+def _signed_margin_edges(px: float, py: float, edges: list) -> float:
+    """:func:`_signed_margin` on precomputed edges (the same operations in the same order)."""
+    if len(edges) < 3 or math.isnan(px) or math.isnan(py):
+        return math.nan
+    inside = True
+    best_in = math.inf
+    for ax, ay, ex, ey, length in edges:
+        d = (ex * (py - ay) - ey * (px - ax)) / length
+        if d < 0:
+            inside = False
+        best_in = min(best_in, d)
+    if inside:
+        return best_in
+    best_out = math.inf
+    for ax, ay, ex, ey, length in edges:
+        t = ((px - ax) * ex + (py - ay) * ey) / (length * length)
+        t = min(1.0, max(0.0, t))
+        best_out = min(best_out, math.hypot(px - ax - t * ex, py - ay - t * ey))
+    return -best_out
 
 
 def _signed_margin(px: float, py: float, polygon) -> float:

@@ -31,6 +31,8 @@ from .footsteps import FootstepPlan, plan_footsteps
 from .swing_foot import swing_positions
 from .zmp_reference import zmp_reference
 
+_EYE4 = np.eye(4)
+
 
 @dataclass(frozen=True)
 class WalkingReference:
@@ -67,9 +69,9 @@ class WalkingReference:
 
     def sole_pose(self, side: str, k: int) -> np.ndarray:
         """4x4 target pose of the ``side`` sole at sample k."""
-        T = np.eye(4)
+        T = _EYE4.copy()  # np.eye(4) costs ~1.5 us; a copy of one 0.4 us
         T[:3, :3] = self.sole_rotation[side]
-        T[:3, 3] = self.sole_position_m[side][min(k, self.n - 1)]
+        T[:3, 3] = self.sole_position_m[side][min(k, self.zmp_m.shape[0] - 1)]
         return T
 
     def trunk_rotation(self, k: int) -> np.ndarray:

@@ -100,6 +100,28 @@ class MuJoCoBackend:
         self._torque_adr = {s: m.sensor_adr[mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_SENSOR, f"{s}_ankle_torque")]
                             for s in SIDES}
         self._foot_mass = {s: float(m.body_subtreemass[self.foot_body[s]]) for s in SIDES}
+        self._cache_views()
+
+    def _cache_views(self) -> None:
+        """Views of the data arrays the per-step code reads, made once per compiled model (each
+        ``d.<array>`` access builds a new numpy wrapper, ~0.3-1 us; MjData never reallocates)."""
+        m, d, mujoco = self.m, self.d, self.mujoco
+        self._qpos, self._qvel = d.qpos, d.qvel
+        self._root_xmat = d.xmat[self.root_body].reshape(3, 3)
+        contiguous = bool(np.all(np.diff(self.pin_q_indices) == 1) and np.all(np.diff(self.pin_v_indices) == 1))
+        self._pin_q_slice = slice(int(self.pin_q_indices[0]), int(self.pin_q_indices[-1]) + 1) if contiguous else None
+        self._pin_v_slice = slice(int(self.pin_v_indices[0]), int(self.pin_v_indices[-1]) + 1) if contiguous else None
+        self._object_acceleration = mujoco.mj_objectAcceleration
+        self._contact_force = mujoco.mj_contactForce
+        self._obj_body = int(mujoco.mjtObj.mjOBJ_BODY)
+        self._elliptic = int(m.opt.cone) == int(mujoco.mjtCone.mjCONE_ELLIPTIC)
+        self._ft: dict[str, tuple] = {}
+        for side in SIDES:
+            site, body = self._site[side], self.foot_body[side]
+            fa, ta = self._force_adr[side], self._torque_adr[side]
+            self._ft[side] = (d.site_xmat[site].reshape(3, 3), d.sensordata[fa:fa + 3], d.sensordata[ta:ta + 3],
+                              d.site_xpos[site], body, self._foot_mass[side], d.ximat[body].reshape(3, 3),
+                              m.body_inertia[body][:, None].copy(), d.cvel[body][:3], d.xipos[body])
 
     @property
     def actuator_lag_s(self) -> float:
@@ -185,17 +207,19 @@ class MuJoCoBackend:
 
     def read(self, q_out: np.ndarray, v_out: np.ndarray) -> None:
         """Write the pinocchio configuration and velocity (root frame, local velocities)."""
-        d = self.d
-        qpos, qvel = d.qpos, d.qvel
-        w, x, y, z = qpos[3:7]
+        qpos, qvel = self._qpos, self._qvel
+        p0, p1, p2, w, x, y, z = qpos[:7].tolist()
         if w < 0.0:
             w, x, y, z = -w, -x, -y, -z
-        q_out[:7] = (qpos[0], qpos[1], qpos[2], x, y, z, w)
-        R = d.xmat[self.root_body].reshape(3, 3)
-        v_out[:3] = R.T @ qvel[:3]
+        q_out[:7] = (p0, p1, p2, x, y, z, w)
+        v_out[:3] = self._root_xmat.T @ qvel[:3]
         v_out[3:6] = qvel[3:6]
-        q_out[self.pin_q_indices] = qpos[self.mj_q_indices]
-        v_out[self.pin_v_indices] = qvel[self.mj_v_indices]
+        if self._pin_q_slice is not None:  # pinocchio's joints in one block: take into it, no temporary
+            qpos.take(self.mj_q_indices, out=q_out[self._pin_q_slice])
+            qvel.take(self.mj_v_indices, out=v_out[self._pin_v_slice])
+        else:
+            q_out[self.pin_q_indices] = qpos[self.mj_q_indices]
+            v_out[self.pin_v_indices] = qvel[self.mj_v_indices]
 
     # ------------------------------------------------------------------ contacts
     def _floor_contacts(self) -> Iterator[tuple[int, Any, int, bool]]:
@@ -218,14 +242,42 @@ class MuJoCoBackend:
         the force on the foot when the foot is geom2, its opposite when the foot is geom1."""
         out: dict[str, list] = {"left": [], "right": []}
         d = self.d
-        if d.ncon == 0:
+        n = d.ncon
+        if n == 0:
             return out
-        w = self._wrench
         floor, sides = self.floor_geom, self._foot_side_of_geom
-        contact_force, m = self.mujoco.mj_contactForce, self.m
         con = d.contact  # the contact arrays at once (one wrapper per contact costs ~4 us)
+        geom = con.geom
+        if self._elliptic:
+            # elliptic cones: mj_contactForce copies efc_force[efc_address : +dim] (same bits); read
+            # the contact arrays once and loop on floats (numpy per contact is slower for <= 8)
+            dims, adrs = con.dim.tolist(), con.efc_address.tolist()
+            if min(dims) == 3 and min(adrs) >= 0:
+                efc = d.efc_force.tolist()
+                frames, positions = con.frame.tolist(), con.pos.tolist()
+                for i, (g1, g2) in enumerate(geom.tolist()):
+                    if g1 == floor:
+                        g, sign = g2, 1.0
+                    elif g2 == floor:
+                        g, sign = g1, -1.0
+                    else:
+                        continue
+                    side = sides.get(g)
+                    if side is None:
+                        continue
+                    a = adrs[i]
+                    fn, t1, t2 = efc[a], efc[a + 1], efc[a + 2]
+                    fr = frames[i]
+                    f = (sign * (fn * fr[0] + t1 * fr[3] + t2 * fr[6]),
+                         sign * (fn * fr[1] + t1 * fr[4] + t2 * fr[7]),
+                         sign * (fn * fr[2] + t1 * fr[5] + t2 * fr[8]))
+                    x, y, z = positions[i]
+                    out[side].append((x, y, z, fn, f))
+                return out
+        w = self._wrench
+        contact_force, m = self._contact_force, self.m
         frames, positions = con.frame.tolist(), con.pos.tolist()
-        for i, (g1, g2) in enumerate(con.geom.tolist()):
+        for i, (g1, g2) in enumerate(geom.tolist()):
             if g1 == floor:
                 g, sign = g2, 1.0
             elif g2 == floor:
@@ -272,24 +324,18 @@ class MuJoCoBackend:
         M_floor(r) = -M_s + (c_f - r) x m_f (a_c - g) + I_c alpha + omega x I_c omega.
         With :attr:`MuJoCoSettings.ft_foot_inertia` off, the foot is taken as static
         (a_c = alpha = omega = 0), as on PyBullet. ``sole_rows`` is unused."""
-        d = self.d
-        site = self._site[side]
-        R = d.site_xmat[site].reshape(3, 3)
-        fa, ta = self._force_adr[side], self._torque_adr[side]
         # hot path (twice a step): the 3x3 products stay numpy's, the rest is float arithmetic
-        # in the order numpy would do it (same bits as the array expressions it replaces)
-        f0, f1, f2 = (R @ d.sensordata[fa:fa + 3]).tolist()
-        m0, m1, m2 = (R @ d.sensordata[ta:ta + 3]).tolist()
-        r0, r1, r2 = d.site_xpos[site].tolist()
-        body = self.foot_body[side]
-        mass = self._foot_mass[side]
+        # in the order numpy would do it (same bits as the array expressions it replaces); the
+        # data views are made once (:meth:`_cache_views`)
+        R, force_s, torque_s, site_pos, body, mass, Ri, inertia_col, w, com = self._ft[side]
+        f0, f1, f2 = (R @ force_s).tolist()
+        m0, m1, m2 = (R @ torque_s).tolist()
+        r0, r1, r2 = site_pos.tolist()
         if self.settings.ft_foot_inertia:
             acc = self._acc
-            self.mujoco.mj_objectAcceleration(self.m, d, self.mujoco.mjtObj.mjOBJ_BODY, body, acc, 0)
+            self._object_acceleration(self.m, self.d, self._obj_body, body, acc, 0)
             s0, s1, s2 = acc[3:].tolist()
-            Ri = d.ximat[body].reshape(3, 3)
-            I_world = Ri @ (self.m.body_inertia[body][:, None] * Ri.T)
-            w = d.cvel[body][:3]
+            I_world = Ri @ (inertia_col * Ri.T)
             i0, i1, i2 = (I_world @ acc[:3]).tolist()
             w0, w1, w2 = w.tolist()
             h0, h1, h2 = (I_world @ w).tolist()
@@ -298,7 +344,7 @@ class MuJoCoBackend:
         else:
             s0, s1, s2 = 0.0, 0.0, self.settings.gravity_mps2
             dH0 = dH1 = dH2 = 0.0
-        x0, x1, x2 = d.xipos[body].tolist()
+        x0, x1, x2 = com.tolist()
         l0, l1, l2 = x0 - r0, x1 - r1, x2 - r2
         ms0, ms1, ms2 = mass * s0, mass * s1, mass * s2
         c0, c1, c2 = _cross(l0, l1, l2, ms0, ms1, ms2)
