@@ -2,7 +2,9 @@
 
 Usage: python scripts/contact_targets.py [--friction F] [--only quiet,capture,walk,walk2,worst,rect]
        [--quiet-s 10] [--options 'key=value,...'] (controller options, Python literals)
-Engine PyBullet (SimSettings defaults), oracle sensing. One line per run: fell, peak ZMP error
+       [--sim 'key=value,...'] (SimSettings fields overriding the defaults, e.g.
+       'friction_anchor=True,friction_erp=0.01')
+Engine PyBullet (SimSettings defaults unless --sim), oracle sensing. One line per run: fell, peak ZMP error
 (mm and sigma, whole run incl. t = 0), commanded-vs-measured RMS during pushes, the summary's
 contact entry, the measured ZMP std from 3 s on, the mean internal force over the last 0.5 s.
 """
@@ -11,16 +13,24 @@ from __future__ import annotations
 
 import argparse
 
+from dataclasses import replace
+
 import numpy as np
 
 from wholebody.scenario.loader import load_scenario_text
 from wholebody.scenario.runner import TalosRun
+from wholebody.sim.backend import SimSettings
 from wholebody.sim.contact_metrics import internal_force_n, liftoff_forces
+
+
+SIM: dict = {}
+"""SimSettings overrides (``--sim``)."""
 
 
 def run_with_plan(text: str, options: dict):
     """``run_scenario`` of a Talos scenario, plus the controller's planned contact flags."""
-    run = TalosRun(load_scenario_text(text), controller_options=options or None)
+    run = TalosRun(load_scenario_text(text), controller_options=options or None,
+                   sim_settings=replace(SimSettings(), **SIM) if SIM else None)
     try:
         for k in range(run.n_steps):
             if not run.step(k):
@@ -63,8 +73,10 @@ def main() -> None:
     ap.add_argument("--only", default="quiet,capture,walk,worst,rect")
     ap.add_argument("--quiet-s", type=float, default=10.0)
     ap.add_argument("--options", default="")
+    ap.add_argument("--sim", default="")
     a = ap.parse_args()
     options = eval(f"dict({a.options})")  # noqa: S307 (a measurement script, options typed by hand)
+    SIM.update(eval(f"dict({a.sim})"))  # noqa: S307
     g = f"ground: {{friction: {a.friction}}}\n"
     only = a.only.split(",")
     if "quiet" in only:

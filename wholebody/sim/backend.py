@@ -62,6 +62,9 @@ class SimSettings:
             (docs/contact.md).
         friction_anchor: PyBullet ``frictionAnchor`` on the feet (a contact point keeps its
             anchor while it sticks instead of letting the foot creep).
+        friction_erp: ``setPhysicsEngineParameter(frictionERP=...)``, the fraction of an anchored
+            contact point's tangential drift corrected per step (it acts only with
+            ``friction_anchor``); None keeps PyBullet's default (0.2).
     """
 
     dt_s: float = 0.001
@@ -73,6 +76,7 @@ class SimSettings:
     self_collision: bool = False
     global_cfm: float | None = 1e-5
     friction_anchor: bool = False
+    friction_erp: float | None = None
 
     def __post_init__(self) -> None:
         from ..exceptions import ParameterError
@@ -81,6 +85,8 @@ class SimSettings:
             raise ParameterError("ground.friction", f"must be a finite number > 0, got {self.lateral_friction!r}")
         if self.global_cfm is not None and not (0 <= self.global_cfm < 1e-2):
             raise ParameterError("sim.global_cfm", f"must be in [0, 0.01), got {self.global_cfm!r}")
+        if self.friction_erp is not None and not (0 < self.friction_erp <= 1):
+            raise ParameterError("sim.friction_erp", f"must be in (0, 1], got {self.friction_erp!r}")
 
 
 def _quat_to_matrix(x: float, y: float, z: float, w: float) -> np.ndarray:
@@ -126,6 +132,8 @@ class PyBulletBackend:
                                     physicsClientId=cid)
         if s.global_cfm is not None:
             p.setPhysicsEngineParameter(globalCFM=s.global_cfm, physicsClientId=cid)
+        if s.friction_erp is not None:
+            p.setPhysicsEngineParameter(frictionERP=s.friction_erp, physicsClientId=cid)
         p.setGravity(0.0, 0.0, -s.gravity_mps2, physicsClientId=cid)
         plane_shape = p.createCollisionShape(p.GEOM_PLANE, physicsClientId=cid)
         self.plane = p.createMultiBody(0.0, plane_shape, physicsClientId=cid)
