@@ -90,6 +90,8 @@ class ContactStage:
         self.cop_admittance = CopAdmittance(config.cop_admittance, weight_n, self.dt_s)
         self.last_distribution: Distribution | None = None
         self._rotate_soles = config.cop_admittance.cop_admittance_rad_per_m_s != 0.0
+        self._cop_off = not self._rotate_soles
+        self._force_difference_off = config.force_difference.force_difference_gain_mps_per_n == 0.0
         self._cache_ref: Any = None
         self._cache: dict = {}
         self._liftoff_ref: Any = None
@@ -133,9 +135,11 @@ class ContactStage:
         self.stance_anchor.update(k, ref, state)
         self.foot_admittance.update(k, ref, state)
         kk = min(k, ref.n - 1)
-        centres = {side: self._sole_centre(ref, side, k) for side in SIDES}
         double = bool(ref.in_contact["left"][kk] and ref.in_contact["right"][kk])
         dist = self._distribute(kk, ref, inner_output) if self.config.distribution.wrench_distribution else None
+        if self._force_difference_off and self._cop_off:
+            return  # both would return at once (gains 0, the default)
+        centres = {side: self._sole_centre(ref, side, k) for side in SIDES}
         self.force_difference.update(double, inner_output.zmp_cmd_in_world_m, centres, state,
                                      None if dist is None else dist.feet["left"].normal_force_n
                                      / (dist.feet["left"].normal_force_n + dist.feet["right"].normal_force_n))

@@ -222,8 +222,10 @@ class TrackingController:
                 stepped = self._maybe_step(k, c, cd, planned)
                 if stepped is not ref:
                     ref, planned = stepped, self._planned_support(stepped, k)
-        x_hat = np.array([[c[0], cd[0]], [c[1], cd[1]]])
-        phi = np.array([[ref.com_m[k, 0], ref.com_vel_mps[k, 0]], [ref.com_m[k, 1], ref.com_vel_mps[k, 1]]])
+        (c0, c1), (cd0, cd1) = c[:2].tolist(), cd[:2].tolist()
+        (r0, r1), (rd0, rd1) = ref.com_m[k, :2].tolist(), ref.com_vel_mps[k, :2].tolist()
+        x_hat = np.array([[c0, cd0], [c1, cd1]])
+        phi = np.array([[r0, rd0], [r1, rd1]])
         u_des = self.law.zmp_command(ref.zmp_m[k], phi, x_hat)
         polygon = planned if self._polygon_mode == "planned" else state.support_polygon_in_world_m
         polygon = contact.support_polygon(k, ref, polygon)
