@@ -80,8 +80,9 @@ class FootAdmittance:
             for side, sign in (("left", 1.0), ("right", -1.0)):
                 a0, a1 = self._offset[side].tolist()
                 o0, o1 = a0 + sign * s0, a1 + sign * s1
-                norm = float(np.hypot(o0, o1))  # numpy's hypot (libm), as before: math.hypot may differ in the last bit
-                if norm > limit:
+                # the norm is numpy's hypot (libm), as before: math.hypot differs from it in the last
+                # bit for ~2 % of inputs, so it only rules out the clip when far enough below it
+                if math.hypot(o0, o1) > limit * (1.0 - 1e-9) and (norm := float(np.hypot(o0, o1))) > limit:
                     scale = limit / norm
                     o0, o1 = o0 * scale, o1 * scale
                 self._offset[side] = np.array((o0, o1))

@@ -191,9 +191,14 @@ class ZmpInnerLoop:
         cd = np.asarray(com_vel_meas_mps, dtype=float)[:2]
         p = np.asarray(zmp_meas_m, dtype=float)[:2]
         if self._cd_prev is not None and _finite2(p):
-            cdd = (cd - self._cd_prev) / self.dt_s
-            f_raw = self.mass_kg * (self.omega0**2 * (p - np.asarray(com_meas_m, dtype=float)[:2]) + cdd)
-            self.f_hat = self.f_hat + self._alpha * (f_raw - self.f_hat)
+            # per axis on floats, the operations of the 2-vector expressions
+            #   cdd = (cd - cd_prev) / T, f_raw = m (w0^2 (p - c) + cdd), f_hat += alpha (f_raw - f_hat)
+            (v0, v1), (q0, q1) = cd.tolist(), self._cd_prev.tolist()
+            (p0, p1), (c0, c1) = p.tolist(), np.asarray(com_meas_m, dtype=float)[:2].tolist()
+            (h0, h1), dt, w2, m, a = self.f_hat.tolist(), self.dt_s, self.omega0**2, self.mass_kg, self._alpha
+            r0 = m * (w2 * (p0 - c0) + (v0 - q0) / dt)
+            r1 = m * (w2 * (p1 - c1) + (v1 - q1) / dt)
+            self.f_hat = np.array((h0 + a * (r0 - h0), h1 + a * (r1 - h1)))
         self._cd_prev = cd.copy()
         return self.f_hat.copy()
 
@@ -227,8 +232,11 @@ class ZmpInnerLoop:
         u_des = np.asarray(zmp_des_m, dtype=float)[:2]
         u, saturated = polygon.clamp(u_des, hull)
         # the measured DCM xi = c + c_dot/omega0: the point the ZMP must reach to stop the CoM
-        # if the force ended now
-        xi = np.asarray(com_meas_m, dtype=float)[:2] + np.asarray(com_vel_meas_mps, dtype=float)[:2] / self.omega0
+        # if the force ended now (computed only where it is used)
+        need_xi = (saturated and self.gains.capture_margin_m is not None) or (
+            self.gains.guard != "none" and self.gains.guard_trigger not in ("saturation", "force"))
+        xi = (np.asarray(com_meas_m, dtype=float)[:2] + np.asarray(com_vel_meas_mps, dtype=float)[:2] / self.omega0
+              if need_xi else None)
         capturing = (saturated and self.gains.capture_margin_m is not None
                      and polygon.signed_margin(xi, hull) < 0.0)
         if capturing:
@@ -307,5 +315,8 @@ def _pair(gain: Any) -> tuple[float, float]:
     if isinstance(gain, (int, float)):
         g = float(gain)
         return g, g
+    if isinstance(gain, np.ndarray) and gain.shape == (2,) and gain.dtype == np.float64:
+        g0, g1 = gain.tolist()
+        return g0, g1
     g0, g1 = np.broadcast_to(np.asarray(gain, dtype=float), (2,)).tolist()
     return g0, g1

@@ -294,10 +294,12 @@ class TrackingController:
         front or back edge of the planned support polygon (the ankles alone cannot capture it);
         returns the (possibly new) reference."""
         ref, opt = self._reference, self._step
-        xi = c[:2] + cd[:2] / self._omega0
+        (c0, c1), (cd0, cd1), w = c[:2].tolist(), cd[:2].tolist(), self._omega0
         hull = self._inner.hull(planned)
-        if support_region.signed_margin(xi, hull) >= opt.capture_step_trigger_m:
+        # xi = c + c_dot / omega0 on floats first (every standing step), as an array once it steps
+        if support_region.signed_margin((c0 + cd0 / w, c1 + cd1 / w), hull) >= opt.capture_step_trigger_m:
             return ref
+        xi = c[:2] + cd[:2] / self._omega0
         centre = hull.mean(axis=0)
         half = 0.5 * np.ptp(hull, axis=0)
         d = xi - centre

@@ -20,6 +20,7 @@ once per process, the half-sitting posture is placed on the floor, PyBullet step
 
 from __future__ import annotations
 
+import math
 import time
 from dataclasses import dataclass, replace
 from typing import Any
@@ -187,37 +188,40 @@ def resolve_pushes(scenario: Scenario, params: RobotParams, n_steps: int, dt_s: 
 
 
 # ---------------------------------------------------------------------- talos
-def _channels(n: int, nq: int) -> dict[str, np.ndarray]:
+PACKED_CHANNELS = (
+    ("time_s", 0), ("q_pin", -1), ("com_ref_m", 2), ("com_cmd_m", 3), ("com_meas_m", 3), ("com_vel_meas_mps", 3),
+    ("zmp_ref_m", 2), ("zmp_cmd_m", 2), ("zmp_contacts_m", 2), ("zmp_ft_m", 2), ("force_left_n", 3),
+    ("force_right_n", 3), ("sole_left_m", 3), ("sole_right_m", 3), ("cop_left_m", 2), ("cop_right_m", 2),
+    ("support_margin_m", 0), ("foot_tilt_left_rad", 0), ("foot_tilt_right_rad", 0), ("foot_lift_left_m", 0),
+    ("foot_lift_right_m", 0), ("trunk_tilt_rad", 0),
+)
+"""The float channels written every step, in the order of one row of the packed recording
+(width 0: one value per sample; -1: the configuration, nq values). :meth:`TalosRun._record`
+writes them as one row (one numpy call instead of 22); the channels are views of it."""
+
+
+def _channels(n: int, nq: int) -> tuple[dict[str, np.ndarray], np.ndarray]:
+    """The recorded channels (N samples each) and the packed float matrix the per-step float
+    channels are column views of (:data:`PACKED_CHANNELS`)."""
     nan = np.nan
-    return {
-        "time_s": np.zeros(n),
-        "q_pin": np.zeros((n, nq)),
-        "com_ref_m": np.full((n, 2), nan),
-        "com_cmd_m": np.full((n, 3), nan),
-        "com_meas_m": np.zeros((n, 3)),
-        "com_vel_meas_mps": np.zeros((n, 3)),
-        "zmp_ref_m": np.full((n, 2), nan),
-        "zmp_cmd_m": np.full((n, 2), nan),
-        "zmp_contacts_m": np.zeros((n, 2)),
-        "zmp_ft_m": np.zeros((n, 2)),
-        "force_left_n": np.zeros((n, 3)),
-        "force_right_n": np.zeros((n, 3)),
-        "sole_left_m": np.zeros((n, 3)),
-        "sole_right_m": np.zeros((n, 3)),
-        "cop_left_m": np.zeros((n, 2)),
-        "cop_right_m": np.zeros((n, 2)),
+    width = sum(nq if w < 0 else max(w, 1) for _, w in PACKED_CHANNELS)
+    packed = np.zeros((n, width))
+    channels: dict[str, np.ndarray] = {}
+    col = 0
+    for name, w in PACKED_CHANNELS:
+        size = nq if w < 0 else max(w, 1)
+        channels[name] = packed[:, col] if w == 0 else packed[:, col:col + size]
+        col += size
+    for name in ("com_ref_m", "com_cmd_m", "zmp_ref_m", "zmp_cmd_m"):  # NaN until written
+        channels[name][:] = nan
+    channels.update({
         "contact_left": np.zeros(n, dtype=bool),
         "contact_right": np.zeros(n, dtype=bool),
         "push_force_n": np.zeros((n, 3)),
         "push_point_m": np.full((n, 3), nan),
         "support_polygon_m": np.full((n, MAX_VERTICES, 2), nan),
-        "support_margin_m": np.zeros(n),
-        "foot_tilt_left_rad": np.zeros(n),
-        "foot_tilt_right_rad": np.zeros(n),
-        "foot_lift_left_m": np.zeros(n),
-        "foot_lift_right_m": np.zeros(n),
-        "trunk_tilt_rad": np.zeros(n),
-    }
+    })
+    return channels, packed
 
 
 def _measured_state(m: Any) -> MeasuredState:
@@ -325,7 +329,7 @@ class TalosRun:
         self.controller = controller or make_controller(scenario.controller, self.controller_context,
                                                         **self.controller_options)
         self.targets = self.controller.reset(self.controller_context, self.sensing.reset(m0, _measured_state))
-        self.ts = _channels(n_steps, model.nq)
+        self.ts, self._packed = _channels(n_steps, model.nq)
         self.fall = FallDetector(float(q0[2]))
         self.ik = None
         self._sent_joints = None
@@ -394,9 +398,8 @@ class TalosRun:
         return np.asarray(com_in_world_m, dtype=float) - np.array([b[0], b[1], 0.0])
 
     def result(self, wall_s: float) -> RunResult:
-        ts = self.ts
-        if self.k_end < self.n_steps:
-            ts = {name: arr[:self.k_end] for name, arr in ts.items()}
+        # the packed channels are strided views: the result holds contiguous copies (same values)
+        ts = {name: np.ascontiguousarray(arr[:self.k_end]) for name, arr in self.ts.items()}
         metadata = _metadata(self.model, self.params, self.settings, self.scenario, self.q0)
         summary = build_summary(
             scenario=self.scenario, params=self.params, timeseries=ts, pushes=self.pushes,
@@ -415,23 +418,19 @@ class TalosRun:
 
     def _record(self, k: int, m: Any, targets: BodyTargets) -> None:
         ts = self.ts
-        ts["time_s"][k] = m.time_s
-        ts["q_pin"][k] = m.q_pin
-        ts["com_meas_m"][k] = m.com_in_world_m
-        ts["com_vel_meas_mps"][k] = m.com_vel_in_world_mps
-        ts["com_ref_m"][k] = targets.com_ref_in_world_m[:2]
-        ts["com_cmd_m"][k] = targets.com_in_world_m
-        ts["zmp_ref_m"][k] = targets.zmp_ref_in_world_m
-        if targets.zmp_cmd_in_world_m is not None:
-            ts["zmp_cmd_m"][k] = targets.zmp_cmd_in_world_m
-        ts["zmp_contacts_m"][k] = m.zmp_contacts_in_world_m
-        ts["zmp_ft_m"][k] = m.zmp_ft_in_world_m
-        ts["force_left_n"][k] = m.force_in_world_n["left"]
-        ts["force_right_n"][k] = m.force_in_world_n["right"]
-        ts["sole_left_m"][k] = m.sole_in_world["left"][:3, 3]
-        ts["sole_right_m"][k] = m.sole_in_world["right"][:3, 3]
-        ts["cop_left_m"][k] = m.cop_in_world_m["left"]
-        ts["cop_right_m"][k] = m.cop_in_world_m["right"]
+        zmp_cmd = targets.zmp_cmd_in_world_m
+        sl, sr = m.sole_in_world["left"], m.sole_in_world["right"]
+        tilt, lift = m.foot_tilt_rad, m.foot_lift_m
+        # one row in the order of PACKED_CHANNELS (the values the per-channel writes stored)
+        row = [m.time_s, *m.q_pin.tolist(), *np.asarray(targets.com_ref_in_world_m)[:2].tolist(),
+               *np.asarray(targets.com_in_world_m).tolist(), *m.com_in_world_m.tolist(),
+               *m.com_vel_in_world_mps.tolist(), *np.asarray(targets.zmp_ref_in_world_m).tolist(),
+               *((math.nan, math.nan) if zmp_cmd is None else np.asarray(zmp_cmd).tolist()),
+               *m.zmp_contacts_in_world_m, *m.zmp_ft_in_world_m, *m.force_in_world_n["left"],
+               *m.force_in_world_n["right"], sl[0, 3], sl[1, 3], sl[2, 3], sr[0, 3], sr[1, 3], sr[2, 3],
+               *m.cop_in_world_m["left"], *m.cop_in_world_m["right"], m.support_margin_m,
+               tilt["left"], tilt["right"], lift["left"], lift["right"], m.trunk_tilt_rad]
+        self._packed[k] = row
         ts["contact_left"][k] = m.contact["left"]
         ts["contact_right"][k] = m.contact["right"]
         poly = m.support_polygon_m
@@ -439,12 +438,6 @@ class TalosRun:
             self._last_padded = padded(poly)
             self._last_polygon = poly
         ts["support_polygon_m"][k] = self._last_padded
-        ts["support_margin_m"][k] = m.support_margin_m
-        ts["foot_tilt_left_rad"][k] = m.foot_tilt_rad["left"]
-        ts["foot_tilt_right_rad"][k] = m.foot_tilt_rad["right"]
-        ts["foot_lift_left_m"][k] = m.foot_lift_m["left"]
-        ts["foot_lift_right_m"][k] = m.foot_lift_m["right"]
-        ts["trunk_tilt_rad"][k] = m.trunk_tilt_rad
 
 
 def _closed_loop_fields(summary: dict, ts: dict, run: "TalosRun") -> None:
