@@ -122,6 +122,7 @@ class MuJoCoBackend:
             self._ft[side] = (d.site_xmat[site].reshape(3, 3), d.sensordata[fa:fa + 3], d.sensordata[ta:ta + 3],
                               d.site_xpos[site], body, self._foot_mass[side], d.ximat[body].reshape(3, 3),
                               m.body_inertia[body][:, None].copy(), d.cvel[body][:3], d.xipos[body])
+        self._inertia = {s: tuple(float(v) for v in m.body_inertia[self.foot_body[s]]) for s in SIDES}
 
     @property
     def actuator_lag_s(self) -> float:
@@ -324,21 +325,32 @@ class MuJoCoBackend:
         M_floor(r) = -M_s + (c_f - r) x m_f (a_c - g) + I_c alpha + omega x I_c omega.
         With :attr:`MuJoCoSettings.ft_foot_inertia` off, the foot is taken as static
         (a_c = alpha = omega = 0), as on PyBullet. ``sole_rows`` is unused."""
-        # hot path (twice a step): the 3x3 products stay numpy's, the rest is float arithmetic
-        # in the order numpy would do it (same bits as the array expressions it replaces); the
-        # data views are made once (:meth:`_cache_views`)
+        # hot path (twice a step), on Python floats: the 3x3 products summed left to right (numpy's
+        # BLAS products may fuse or reorder them: the results differ from the array code in the
+        # last bits, <= 1e-12 N / N m, tests/test_hot_path.py); the F/T ZMP is recorded, never fed back
         R, force_s, torque_s, site_pos, body, mass, Ri, inertia_col, w, com = self._ft[side]
-        f0, f1, f2 = (R @ force_s).tolist()
-        m0, m1, m2 = (R @ torque_s).tolist()
+        (a00, a01, a02), (a10, a11, a12), (a20, a21, a22) = R.tolist()
+        F0, F1, F2 = force_s.tolist()
+        T0, T1, T2 = torque_s.tolist()
+        f0, f1, f2 = a00 * F0 + a01 * F1 + a02 * F2, a10 * F0 + a11 * F1 + a12 * F2, a20 * F0 + a21 * F1 + a22 * F2
+        m0, m1, m2 = a00 * T0 + a01 * T1 + a02 * T2, a10 * T0 + a11 * T1 + a12 * T2, a20 * T0 + a21 * T1 + a22 * T2
         r0, r1, r2 = site_pos.tolist()
         if self.settings.ft_foot_inertia:
             acc = self._acc
             self._object_acceleration(self.m, self.d, self._obj_body, body, acc, 0)
-            s0, s1, s2 = acc[3:].tolist()
-            I_world = Ri @ (inertia_col * Ri.T)
-            i0, i1, i2 = (I_world @ acc[:3]).tolist()
+            al0, al1, al2, s0, s1, s2 = acc.tolist()
+            (b00, b01, b02), (b10, b11, b12), (b20, b21, b22) = Ri.tolist()
+            I0, I1, I2 = self._inertia[side]
             w0, w1, w2 = w.tolist()
-            h0, h1, h2 = (I_world @ w).tolist()
+            # I_world v = Ri (I (Ri^T v)) for the angular acceleration and the angular velocity
+            e0 = I0 * (b00 * al0 + b10 * al1 + b20 * al2)
+            e1 = I1 * (b01 * al0 + b11 * al1 + b21 * al2)
+            e2 = I2 * (b02 * al0 + b12 * al1 + b22 * al2)
+            i0, i1, i2 = b00 * e0 + b01 * e1 + b02 * e2, b10 * e0 + b11 * e1 + b12 * e2, b20 * e0 + b21 * e1 + b22 * e2
+            g0 = I0 * (b00 * w0 + b10 * w1 + b20 * w2)
+            g1 = I1 * (b01 * w0 + b11 * w1 + b21 * w2)
+            g2 = I2 * (b02 * w0 + b12 * w1 + b22 * w2)
+            h0, h1, h2 = b00 * g0 + b01 * g1 + b02 * g2, b10 * g0 + b11 * g1 + b12 * g2, b20 * g0 + b21 * g1 + b22 * g2
             c0, c1, c2 = _cross(w0, w1, w2, h0, h1, h2)
             dH0, dH1, dH2 = i0 + c0, i1 + c1, i2 + c2
         else:
