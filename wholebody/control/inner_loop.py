@@ -157,6 +157,13 @@ class ZmpInnerLoop:
         self._guard_until_s = -math.inf
         self._time_s = 0.0
 
+    def shift_frame(self, delta_m: np.ndarray | None) -> None:
+        """The controller's CoM frame moved by ``delta_m`` (x, y) [m] (a new CoM bias estimate,
+        :mod:`.com_bias`): the commanded CoM, a position of that frame, moves by -delta_m, so that
+        the physical CoM target stays where it was. None: nothing."""
+        if delta_m is not None:
+            self.c_cmd = self.c_cmd - np.asarray(delta_m, dtype=float)[:2]
+
     def hull(self, support_polygon_m: np.ndarray, margin_m: float | None = None) -> np.ndarray:
         """The convex hull of a support polygon, shrunk by ``margin_m`` if given (cached while
         the polygon is unchanged)."""

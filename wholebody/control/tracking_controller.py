@@ -39,6 +39,7 @@ from .foot_admittance import FootAdmittance, FootAdmittanceConfig
 from .force_difference import ForceDifferenceConfig, ForceDifferenceControl
 from .zmp_filter import ZmpFilterConfig, ZmpLowPass
 from .cop_admittance import CopAdmittance, CopAdmittanceConfig
+from .com_bias import ComBiasConfig, ComBiasEstimator
 from .wrench_distribution import (FootRectangle, WrenchDistributionConfig, distribute, share_limits,
                                   unloading_polygon)
 
@@ -80,7 +81,7 @@ OPTION_NAMES = ("observer_cutoff_hz", "k_z_per_s", "k_zmp", "capture_margin_m", 
                 "actuator_lead_s", "align_zmp_error", "delay_schedule", "design_delay_ms",
                 "schedule_gain_scale", "polygon") + STEP_OPTION_NAMES
 PART_CONFIGS = (StanceAnchorConfig, ZmpFilterConfig, FootAdmittanceConfig, ForceDifferenceConfig,
-                WrenchDistributionConfig, CopAdmittanceConfig)
+                WrenchDistributionConfig, CopAdmittanceConfig, ComBiasConfig)
 """The option dataclasses of the controller parts after the inner loop; their fields are options."""
 OPTION_NAMES = OPTION_NAMES + tuple(f.name for cls in PART_CONFIGS for f in fields(cls))
 
@@ -173,6 +174,7 @@ class TrackingController:
         self._force_difference_config = _pop_config(ForceDifferenceConfig, options)
         self._distribution_config = _pop_config(WrenchDistributionConfig, options)
         self._cop_config = _pop_config(CopAdmittanceConfig, options)
+        self._com_bias_config = _pop_config(ComBiasConfig, options)
         self.last_distribution = None
         try:
             self._gains = InnerLoopGains(**options)
@@ -190,6 +192,11 @@ class TrackingController:
         self.dt_s = float(context.dt_s)
         self._omega0 = float(params.omega0)
         self._mass_kg = float(params.mass_kg)
+        self.com_bias = ComBiasEstimator(self._com_bias_config, params.mass_kg, self._omega0, self.dt_s)
+        if self.com_bias.enabled:  # the CoM model bias estimate (:mod:`.com_bias`) corrects every CoM
+            self.com_bias.reset(state.com_in_world_m, state.zmp_in_world_m)
+            state = replace(state, com_in_world_m=self.com_bias.corrected(state.com_in_world_m))
+            context = replace(context, com_init_in_world_m=self.com_bias.corrected(context.com_init_in_world_m))
         self._reference = build_reference(context, state)
         self._cache_ref, self._cache = None, {}
         if self._polygon_mode is None:
@@ -221,7 +228,7 @@ class TrackingController:
         self.force_difference = ForceDifferenceControl(self._force_difference_config, params.mass_kg * 9.81, self.dt_s)
         self.cop_admittance = CopAdmittance(self._cop_config, params.mass_kg * 9.81, self.dt_s)
         self._liftoff_ref: Any = None
-        return self._targets(0, np.asarray(state.com_in_world_m, dtype=float)[:2], None)
+        return self._targets(0, self.com_bias.commanded(np.asarray(state.com_in_world_m, dtype=float)[:2]), None)
 
     def step(self, state: MeasuredState) -> BodyTargets:
         inner = self._inner
@@ -229,7 +236,7 @@ class TrackingController:
             raise ParameterError("controller", "reset() must be called before step()")
         ref = self._reference
         k = min(int(round(state.time_s / self.dt_s)), ref.n - 1)
-        c = np.asarray(state.com_in_world_m, dtype=float)
+        c = self.com_bias.corrected(np.asarray(state.com_in_world_m, dtype=float))
         cd = np.asarray(state.com_vel_in_world_mps, dtype=float)
         planned = self._planned_support(ref, k)
         if self._step.capture_step and not ref.is_walking:
@@ -255,6 +262,8 @@ class TrackingController:
         except ParameterError:  # measured polygon degenerate (a foot tipping on an edge): use the plan
             out = inner.step(u_des, zmp, c, cd, planned)
         self.last = out
+        com_target = self.com_bias.commanded(out.com_cmd_in_world_m)
+        inner.shift_frame(self.com_bias.update(out.force_hat_in_world_n, cd))
         self.stance_anchor.update(k, ref, state)
         self.foot_admittance.update(k, ref, state)
         kk = min(k, ref.n - 1)
@@ -266,7 +275,7 @@ class TrackingController:
                                      / (dist.feet["left"].normal_force_n + dist.feet["right"].normal_force_n))
         self.cop_admittance.update(double, None if dist is None else
                                    {s: dist.feet[s].cop_in_world_m for s in ("left", "right")}, state)
-        return self._targets(k, out.com_cmd_in_world_m, out.zmp_cmd_in_world_m)
+        return self._targets(k, com_target, out.zmp_cmd_in_world_m)
 
     def _ref_cache(self, ref: Any) -> dict:
         """Values derived from the reference ``ref`` (dropped when the reference changes: a
