@@ -1,7 +1,9 @@
 """The per-step fast paths give the same numbers as the array code they replaced (issue 11,
 speed): MuJoCo foot contacts and ankle F/T wrench, the float signed margin, and the
 controller's cached planned polygons. Exact equality (==): the fast paths do the same float
-operations in the same order; a tolerance would hide a reordering."""
+operations in the same order; a tolerance would hide a reordering. One exception, stated where
+it is tested: the ankle F/T wrench (recorded only, never fed back) sums its 3x3 products on
+floats, which BLAS may fuse differently (<= 1e-9 N, N m)."""
 
 from __future__ import annotations
 
@@ -74,7 +76,7 @@ def test_mujoco_contacts_wrench_and_push_equal_the_array_code(foot_inertia):
     model = load_robot_model("talos")
     settings = replace(default_settings("mujoco", 1e-3), ft_foot_inertia=foot_inertia)
     b = MuJoCoBackend(model, model.half_sitting, settings)
-    checked = 0
+    checked, worst = 0, 0.0
     for k in range(300):
         if 100 <= k < 200:  # a push: the feet roll, the foot inertia terms are not zero
             before = b.d.xfrc_applied[b.root_body].copy()
@@ -86,9 +88,16 @@ def test_mujoco_contacts_wrench_and_push_equal_the_array_code(foot_inertia):
         if k % 10 == 0:
             assert b.foot_contacts() == _contacts_reference(b)
             for side in ("left", "right"):
-                assert b.ankle_floor_wrench(side) == _wrench_reference(b, side)
+                # the wrench's 3x3 products are summed on floats (numpy's BLAS may fuse them): the
+                # same wrench to the last bits; the F/T ZMP is recorded, not fed back
+                got, ref = b.ankle_floor_wrench(side), _wrench_reference(b, side)
+                assert got[2] == ref[2]
+                for g, r in zip(got[:2], ref[:2]):
+                    assert np.allclose(g, r, rtol=1e-12, atol=1e-9), (g, r)
+                worst = max(worst, max(float(np.max(np.abs(np.subtract(g, r)))) for g, r in zip(got[:2], ref[:2])))
             checked += 1
     assert checked == 30 and sum(len(v) for v in b.foot_contacts().values()) >= 4
+    assert worst < 1e-9  # [N, N m] (measured: ~1e-13, rounding of ~500 N)
 
 
 def test_signed_margin_on_floats_equals_the_numpy_scalar_code():
@@ -103,3 +112,47 @@ def test_signed_margin_on_floats_equals_the_numpy_scalar_code():
     with np.errstate(invalid="ignore", divide="ignore"):
         assert signed_margin((0.5, 0.5), square) == pytest.approx(0.5, abs=0.0)
         assert signed_margin((2.0, 0.5), square) == pytest.approx(-1.0, abs=0.0)
+
+
+def test_signed_margin_on_cached_edges_of_a_read_only_polygon_equals_the_plain_one():
+    rng = np.random.default_rng(4)
+    for _ in range(200):
+        a = np.sort(rng.uniform(0.0, 2.0 * math.pi, 7))
+        poly = np.stack([0.1 * np.cos(a), 0.07 * np.sin(a)], axis=1) + rng.normal(0.0, 0.01, 2)
+        frozen = poly.copy()
+        frozen.setflags(write=False)
+        for p in rng.normal(0.0, 0.1, (5, 2)):  # inside and outside
+            assert signed_margin(p, frozen) == signed_margin(p, poly)
+            assert signed_margin(p, frozen) == signed_margin(p, frozen)  # from the cache
+    assert math.isnan(signed_margin((math.nan, 0.0), frozen))
+
+
+def test_foot_admittance_on_floats_equals_the_2_vector_code():
+    from types import SimpleNamespace
+
+    from wholebody.control.foot_admittance import FootAdmittance, FootAdmittanceConfig
+
+    cfg = FootAdmittanceConfig(internal_force_admittance_mps_per_n=1e-4, internal_force_max_offset_m=0.002)
+    adm = FootAdmittance(cfg, 890.0, 0.001)
+    ref = SimpleNamespace(n=400, in_contact={"left": np.ones(400, bool), "right": np.ones(400, bool)})
+    ref.in_contact["right"][300:] = False
+    off = {"left": np.zeros(2), "right": np.zeros(2)}  # the code before, on 2-vectors
+    rng = np.random.default_rng(5)
+    for k in range(400):
+        fl, fr = rng.normal([10, -30, 400], [20, 20, 50]), rng.normal([-12, 25, 480], [20, 20, 50])
+        adm.update(k, ref, SimpleNamespace(force_left_n=fl, force_right_n=fr))
+        planned = {s: bool(ref.in_contact[s][k]) for s in off}
+        if planned["left"] and planned["right"] and fl[2] > adm._loaded_n and fr[2] > adm._loaded_n:
+            step = cfg.internal_force_admittance_mps_per_n * 0.001 * ((fr[2] * fl[:2] - fl[2] * fr[:2]) / (fl[2] + fr[2]))
+            for side, sign in (("left", 1.0), ("right", -1.0)):
+                o = off[side] + sign * step
+                norm = float(np.hypot(o[0], o[1]))
+                if norm > cfg.internal_force_max_offset_m:
+                    o *= cfg.internal_force_max_offset_m / norm
+                off[side] = o
+        for side in off:
+            if not planned[side]:
+                off[side] *= adm._decay
+        for side in off:
+            assert np.array_equal(adm.offset_m(side), off[side])
+    assert 0.0 < np.hypot(*off["left"]) <= 0.002
