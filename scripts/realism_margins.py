@@ -19,6 +19,11 @@ KNOBS = {
     "nominal_delay": ("sensing.delay_ms", "delay [ms] (estimated, nominal noise)"),
     "noise": ("sensing.noise.scale", "noise [x nominal] (estimated, no delay)"),
     "com_offset": ("model_error.com_offset_m", "CoM model offset [m] (both axes)"),
+    "com_offset_estimate": ("model_error.com_offset_m", "CoM model offset [m] (both axes), bias estimator from reset"),
+    "com_offset_integrator": ("model_error.com_offset_m", "CoM model offset [m] (both axes), bias integrator alone"),
+    "delay_mujoco": ("sensing.delay_ms", "delay [ms] (oracle, MuJoCo)"),
+    "nominal_delay_mujoco": ("sensing.delay_ms", "delay [ms] (estimated, nominal noise, MuJoCo)"),
+    "noise_seeds": ("sensing.noise.scale", "noise [x nominal], seed (estimated, no delay)"),
     "payload": ("payload", "payload at the torso [kg]"),
     "model_scale": ("model_error", "controller's LIPM model"),
 }
@@ -26,7 +31,9 @@ KNOBS = {
 
 def _value(row: dict, knob: str):
     raw = row[f"grid.{KNOBS[knob][0]}"]
-    if knob == "com_offset":
+    if knob == "noise_seeds":
+        return (raw, row["grid.seed"])
+    if knob.startswith("com_offset"):
         return json.loads(raw)[0] if isinstance(raw, str) else raw[0]
     if knob == "payload":
         return (json.loads(raw) if isinstance(raw, str) else raw)["mass_kg"]
@@ -103,8 +110,18 @@ def main() -> None:
         print(f"\n### {knob}\n")
         print("\n".join(lines))
         numeric = all(isinstance(v, (int, float)) for v, *_ in curve)
-        if numeric and knob != "com_offset":
+        if numeric and not knob.startswith("com_offset"):
             print(f"\nlargest value keeping (a): {largest(curve, 0, True)}; (b): {largest(curve, 1, True)}")
+        if knob == "noise_seeds":  # per noise scale over the seeds: the worst peak, (a) and (b) on every seed
+            print("\n| noise [x nominal] | seeds | wc x peak / sigma_x (min-max) | wc y peak / sigma_y (min-max) | "
+                  "(a) on every seed | (b) on every seed |\n|---|---|---|---|---|---|")
+            for scale in sorted({v[0] for v, *_ in curve}):
+                cs = [c for c in curve if c[0][0] == scale]
+                px = [c[1][0] for c in cs if c[1][0] is not None]
+                py = [c[1][1] for c in cs if c[1][1] is not None]
+                print(f"| {scale} | {', '.join(str(c[0][1]) for c in cs)} | {min(px):.3f}-{max(px):.3f} | "
+                      f"{min(py):.3f}-{max(py):.3f} | {'yes' if all(c[2] for c in cs) else 'no'} | "
+                      f"{'yes' if all(c[3] for c in cs) else 'no'} |")
         if a.png and numeric:
             import matplotlib
 
