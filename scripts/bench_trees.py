@@ -11,7 +11,10 @@ timed inside the loop) and of the rest (the non-physics part: readout, ZMP, reco
 controller, IK), and the ratios to the first tree.
 
     git archive <old-commit> | tar -x -C /tmp/old      # a tree to compare with
-    python scripts/bench_trees.py --tree before=/tmp/old --tree after=. [--engine mujoco] [--blocks 10] [--block 200]
+    python scripts/bench_trees.py --tree before=/tmp/old --tree after=. [--engine mujoco] [--blocks 10] [--block 200] [--parts]
+
+With ``--parts`` each step is also cut into the parts of :mod:`bench_loop_parts` (readout,
+record, sensing, controller, IK, ...; the timers then slow every tree alike).
 
 The default scenario is :mod:`bench_engines`' (standing, robust controller, a 60 N lateral push
 at 0.5 s).
@@ -37,8 +40,9 @@ pushes:
 """
 
 
-def worker(engine: str, n_steps: int, scenario_path: str | None) -> None:
-    """Serve ``run N`` requests on stdin: N loop steps, reply ``cpu_s physics_cpu_s wall_s``."""
+def worker(engine: str, n_steps: int, scenario_path: str | None, parts: bool) -> None:
+    """Serve ``run N`` requests on stdin: N loop steps, reply ``cpu_s physics_cpu_s wall_s`` and,
+    with ``parts``, the median wall time per step of each part of :mod:`bench_loop_parts`."""
     from wholebody.scenario.runner import TalosRun
     from wholebody.scenario.schema import validate_scenario
     from wholebody.yaml_numbers import load_yaml
@@ -60,7 +64,23 @@ def worker(engine: str, n_steps: int, scenario_path: str | None) -> None:
         physics[0] += time.process_time() - c0
 
     run.backend.step = timed_step
-    k = 0
+    acc = None
+    if parts:
+        from bench_loop_parts import PARTS, _timed
+
+        acc = dict.fromkeys(PARTS, 0.0)
+        run.backend.step = _timed(acc, "physics", run.backend.step)
+        run.backend.set_joint_targets = _timed(acc, "send", run.backend.set_joint_targets)
+        run.sensors.read = _timed(acc, "readout", run.sensors.read)
+        run._record = _timed(acc, "record", run._record)
+        run.fall.update = _timed(acc, "fall", run.fall.update)
+        run.sensing.step = _timed(acc, "sensing", run.sensing.step)
+        run.controller.step = _timed(acc, "controller", run.controller.step)
+        run.step(0)  # creates the IK
+        if run.ik is not None:
+            run.ik.set_targets = _timed(acc, "ik", run.ik.set_targets)
+            run.ik.solve = _timed(acc, "ik", run.ik.solve)
+    k = 1 if parts else 0
     print("ready", flush=True)
     for line in sys.stdin:
         cmd = line.split()
@@ -68,12 +88,25 @@ def worker(engine: str, n_steps: int, scenario_path: str | None) -> None:
             break
         n = int(cmd[1])
         physics[0] = 0.0
+        per_step: dict[str, list[float]] = {name: [] for name in (acc or {})}
         t0, c0 = time.perf_counter(), time.process_time()
         for j in range(n):
+            if acc is None:
+                run.step(k + j)
+                continue
+            for name in acc:
+                acc[name] = 0.0
+            t1 = time.perf_counter()
             run.step(k + j)
+            total = time.perf_counter() - t1
+            for name, v in acc.items():
+                per_step[name].append(v)
+            per_step.setdefault("rest", []).append(total - sum(acc.values()))
+            per_step.setdefault("non-physics", []).append(total - acc["physics"])
         cpu, wall = time.process_time() - c0, time.perf_counter() - t0
         k += n
-        print(f"{cpu / n} {physics[0] / n} {wall / n}", flush=True)
+        extra = " ".join(f"{name}={statistics.median(v)}" for name, v in per_step.items())
+        print(f"{cpu / n} {physics[0] / n} {wall / n} {extra}".strip(), flush=True)
     print(f"fell {run.fall.outcome().fell}", flush=True)
     run.close()
 
@@ -85,11 +118,13 @@ def main() -> None:
     ap.add_argument("--scenario", default=None, help="a scenario file (default: bench_engines' push)")
     ap.add_argument("--blocks", type=int, default=10)
     ap.add_argument("--block", type=int, default=200)
+    ap.add_argument("--parts", action="store_true",
+                    help="also time the parts of a step (bench_loop_parts' wrappers; wall clock medians)")
     ap.add_argument("--worker", action="store_true", help=argparse.SUPPRESS)
     args = ap.parse_args()
     n_total = args.blocks * args.block
     if args.worker:
-        worker(args.engine, n_total, args.scenario)
+        worker(args.engine, n_total + 1, args.scenario, args.parts)
         return
     trees = dict(t.split("=", 1) for t in args.tree)
     procs = {}
@@ -99,19 +134,26 @@ def main() -> None:
                "--blocks", str(args.blocks), "--block", str(args.block)]
         if args.scenario:
             cmd += ["--scenario", args.scenario]
+        if args.parts:
+            cmd += ["--parts"]
         p = subprocess.Popen(cmd, env=env, stdin=subprocess.PIPE, stdout=subprocess.PIPE, text=True)
         if p.stdout.readline().strip() != "ready":
             raise SystemExit(f"worker {name} failed to start")
         procs[name] = p
     full: dict[str, list[float]] = {n: [] for n in trees}
     phys: dict[str, list[float]] = {n: [] for n in trees}
+    part_meds: dict[str, dict[str, list[float]]] = {n: {} for n in trees}
     for _ in range(args.blocks):
         for name, p in procs.items():
             p.stdin.write(f"run {args.block}\n")
             p.stdin.flush()
-            cpu, physics, _wall = (float(x) for x in p.stdout.readline().split())
+            fields = p.stdout.readline().split()
+            cpu, physics, _wall = (float(x) for x in fields[:3])
             full[name].append(cpu)
             phys[name].append(physics)
+            for item in fields[3:]:
+                part, value = item.split("=")
+                part_meds[name].setdefault(part, []).append(float(value))
     fell = {}
     for name, p in procs.items():
         p.stdin.write("stop\n")
@@ -128,6 +170,16 @@ def main() -> None:
     for n, (f, ph, rest) in med.items():
         print(f"| {n} | {1e3 * f:.3f} | {1e3 * ph:.3f} | {1e3 * rest:.3f} | {f / med[first][0]:.2f} | "
               f"{rest / med[first][2]:.2f} |")
+    if args.parts:
+        print()
+        print("parts (wall clock, median over blocks of the per-step medians) [us]:")
+        print("| part | " + " | ".join(trees) + " | " + " | ".join(f"{n} / {first}" for n in list(trees)[1:]) + " |")
+        print("|---|" + "---|" * (2 * len(trees) - 1))
+        for part in part_meds[first]:
+            vals = [statistics.median(part_meds[n][part]) for n in trees]
+            ratios = [v / vals[0] if vals[0] else float("nan") for v in vals[1:]]
+            print(f"| {part} | " + " | ".join(f"{1e6 * v:.1f}" for v in vals) + " | "
+                  + " | ".join(f"{r:.2f}" for r in ratios) + " |")
     print("(sanity: " + ", ".join(f"{n} {fell[n]}" for n in trees) + ")")
 
 
