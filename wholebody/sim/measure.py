@@ -6,6 +6,7 @@ tilt and base height (for :mod:`wholebody.sim.fall`).
 from __future__ import annotations
 
 import math
+import operator
 from dataclasses import dataclass
 from typing import TYPE_CHECKING
 
@@ -141,16 +142,11 @@ class Sensors:
         entries that move the corners, per side)."""
         key = (contact["left"], contact["right"])
         if self._polygon is not None and key == self._polygon_key:
-            tol = POLYGON_REUSE_TOLERANCE_M
-            reuse = True
-            for s in SIDES:
-                for a, b in zip(keys[s], self._polygon_soles[s]):
-                    if abs(a - b) >= tol:
-                        reuse = False
-                        break
-                if not reuse:
-                    break
-            if reuse:
+            # reuse unless some |a - b| >= tol (a NaN difference does not count, as in a loop of
+            # `if abs(a - b) >= tol: break`), with the loop in C (map) instead of Python
+            moved = POLYGON_REUSE_TOLERANCE_M.__le__
+            prev = self._polygon_soles
+            if not any(any(map(moved, map(abs, map(operator.sub, keys[s], prev[s])))) for s in SIDES):
                 return self._polygon
         corners = {s: self._corners[s] @ soles[s][:3, :3].T + soles[s][:3, 3] for s in SIDES}
         polygon = support_polygon(corners, contact)
