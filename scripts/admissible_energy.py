@@ -8,7 +8,8 @@ edge of the support polygon) and does not fall, over the push and ``--settle`` s
 (a robot whose ZMP is still inside when a short run ends may fall a second later).
 ``--criterion survived`` bisects on "no fall" and no chatter (``contact.chatter_fraction`` < 0.001;
 the survival limits of docs/closed_loop.md). ``--friction`` sets the scenario's ``ground.friction``. Shapes: ``worst_case`` (eq. (16) for the robust K), ``rectangle``
-and ``half_sine`` of ``--duration`` seconds (0.1 s), pushes at the CoM in +x / +y.
+and ``half_sine`` of ``--duration`` seconds (0.1 s), pushes at the CoM in +x / +y (axes ``x``, ``y``)
+or -x / -y (axes ``-x``, ``-y``: ``direction_deg`` 180 / 270, energy in units of gamma_x / gamma_y).
 Next to each full-body value: the LIPM-only value of the same controller and shape (E at which
 the linear model (7) reaches |z| = sigma), and the controller's own gamma_certified / gamma_robust.
 
@@ -35,7 +36,11 @@ def _run_case(args: tuple) -> tuple:
     from wholebody.scenario.runner import run_scenario
     from wholebody.scenario.schema import Scenario
 
-    push = {"start_s": START_S, "axis": axis, "energy_gamma": float(E), "profile": shape}
+    push = {"start_s": START_S, "energy_gamma": float(E), "profile": shape}
+    if axis.startswith("-"):
+        push["direction_deg"] = {"-x": 180.0, "-y": 270.0}[axis]
+    else:
+        push["axis"] = axis
     if shape != "worst_case":
         push["duration_s"] = duration
         run_s = START_S + duration + settle_s
@@ -44,7 +49,7 @@ def _run_case(args: tuple) -> tuple:
     sc = Scenario.model_validate({"robot": "talos", "controller": controller, "duration_s": run_s,
                                   "gait": {"type": "stand"}, "pushes": [push], "ground": {"friction": friction}})
     s = run_scenario(sc, controller_options=options or None).summary
-    z = s["zmp"][axis]
+    z = s["zmp"][axis.lstrip("-")]
     # a run that falls later counts as leaving: the ZMP of a falling robot leaves the polygon
     # and a survival counts only where the run is free of chatter (issue 10: after a capture step the
     # weight used to hop between the feet every millisecond, every contact number meaningless)
@@ -66,6 +71,7 @@ def lipm_admissible(controller: str, axis: str, shape: str, duration: float) -> 
 
     if controller == "rigid":
         return float("nan")
+    axis = axis.lstrip("-")  # the LIPM is linear: -x admits what +x does
     params = load_robot_model("talos").robot_params()
     lipm = discretize(params)
     gamma = design_gains("robust", params).gamma_certified[axis]
@@ -149,8 +155,8 @@ def main() -> None:
     rows = []
     for k in keys:
         c, ax, sh = k
-        g_rob = design_gains("robust", params).gamma_certified[ax]
-        g_own = design_gains(c, params).gamma_certified[ax] / g_rob if c != "rigid" else float("nan")
+        g_rob = design_gains("robust", params).gamma_certified[ax.lstrip("-")]
+        g_own = design_gains(c, params).gamma_certified[ax.lstrip("-")] / g_rob if c != "rigid" else float("nan")
         rows.append({"controller": c, "axis": ax, "shape": sh, "inside_E_lo": lo[k], "outside_E_hi": hi[k],
                      "lipm_E": lipm_admissible(c, ax, sh, a.duration), "gamma_certified_over_robust": g_own,
                      "gamma_robust": g_rob})

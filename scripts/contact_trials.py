@@ -1,7 +1,7 @@
 """Quiet standing under simulator-setting variants (docs/contact.md, step 1).
 
 Usage: python scripts/contact_trials.py rigid|robust DURATION_S VARIANT [VARIANT ...]
-Variants: default (the SimSettings defaults), pg05, cfm, pg05cfm, all, cfmfa, all07 (see V below;
+Variants: default (the SimSettings defaults), old, pg05, cfm, pg05cfm, all, cfmfa, all07 (see V below;
 each overrides the defaults). Prints the peak ZMP error (measured - reference, whole run incl. t = 0),
 the largest 1 ms ZMP jump, the tangential internal force (mean / end), the load split, friction
 ratio, slip and chatter (wholebody/sim/contact_metrics.py).
@@ -12,12 +12,15 @@ from wholebody.scenario.runner import run_talos_scenario
 from wholebody.sim.backend import SimSettings
 from wholebody.sim.contact_metrics import contact_metrics, internal_force_n
 ctrl = sys.argv[1]; dur = float(sys.argv[2]); variants = sys.argv[3:]
+# the step-1 variants keep the settings they were measured with (frictionAnchor off, or on at
+# PyBullet's frictionERP 0.2); "default" is today's SimSettings (anchor on, frictionERP 0.005)
 V = {"default": {}, "old": dict(global_cfm=None, friction_anchor=False, position_gain=0.1),
-     "pg05": dict(position_gain=0.05, global_cfm=None), "cfm": dict(global_cfm=1e-5),
-     "pg05cfm": dict(position_gain=0.05, global_cfm=1e-5),
-     "all": dict(position_gain=0.05, global_cfm=1e-5, friction_anchor=True),
-     "cfmfa": dict(global_cfm=1e-5, friction_anchor=True),
-     "all07": dict(position_gain=0.05, global_cfm=1e-5, friction_anchor=True, lateral_friction=0.7)}
+     "pg05": dict(position_gain=0.05, global_cfm=None, friction_anchor=False),
+     "cfm": dict(global_cfm=1e-5, friction_anchor=False),
+     "pg05cfm": dict(position_gain=0.05, global_cfm=1e-5, friction_anchor=False),
+     "all": dict(position_gain=0.05, global_cfm=1e-5, friction_anchor=True, friction_erp=None),
+     "cfmfa": dict(global_cfm=1e-5, friction_anchor=True, friction_erp=None),
+     "all07": dict(position_gain=0.05, global_cfm=1e-5, friction_anchor=True, friction_erp=None, lateral_friction=0.7)}
 for v in variants:
     sc = load_scenario_text(f"robot: talos\ncontroller: {ctrl}\nduration_s: {dur}\n")
     t0=time.time()

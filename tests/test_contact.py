@@ -77,6 +77,31 @@ def test_quiet_standing_is_quiet(controller):
     assert "internal force" in format_summary(s)
 
 
+@pytest.mark.physics
+def test_friction_anchors_stop_the_standing_creep():
+    """Issue 10: with globalCFM alone (the default) a standing foot creeps 12-22 um/s at zero
+    tangential force (55 um after 3 s, rigid) and the rigid posture's squeeze ratchets up (26 N at
+    3 s, 117 N at 30 s); with ``friction_anchor`` (frictionERP 0.005, off by default: capture-step
+    landings bounce more) the feet hold: slip 0.2 um in 3 s, internal force constant at 13.0 N
+    (docs/contact.md, "Standing slip")."""
+    pytest.importorskip("pybullet")
+    from wholebody.scenario.runner import run_scenario
+    from wholebody.scenario.schema import Scenario
+    from wholebody.sim.backend import SimSettings
+
+    scenario = Scenario.model_validate({"robot": "talos", "controller": "rigid", "duration_s": 3.0})
+    creeping = run_scenario(scenario).summary["contact"]
+    assert creeping["max_slip_m"] > 3e-5  # the default's creep (55 um): the anchors are not on by default
+    r = run_scenario(scenario, sim_settings=SimSettings(friction_anchor=True))
+    c, ts = r.summary["contact"], r.timeseries
+    assert c["max_slip_m"] < 1e-5  # 10 um: 5x below the creep of 3 s
+    fi = np.hypot(*internal_force_n(ts["force_left_n"], ts["force_right_n"]).T)
+    assert fi[-1] <= 20.0 and abs(fi[-1] - fi[999]) < 0.5  # no ratchet between 1 s and 3 s
+    for side in ("left", "right"):
+        drift = np.hypot(*(ts[f"sole_{side}_m"][-1, :2] - ts[f"sole_{side}_m"][999, :2]))
+        assert drift < 2e-6  # the creep moved each sole ~40 um between 1 s and 3 s
+
+
 @pytest.mark.parametrize("text, message", [
     ("ground: {friction: 0}\n", "ground.friction: must be > 0.0, got 0"),
     ("ground: {friction: slippery}\n", "ground.friction: must be a number, got 'slippery'"),

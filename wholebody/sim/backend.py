@@ -7,8 +7,11 @@ URDF effort limits as motor forces. Contact-consistency settings (issue 10, meas
 docs/contact.md): ``globalCFM`` 1e-5 (on; without it the two feet squeeze each other with up to
 187 N standing still and stick-slip by 12 mm ZMP jumps); ``positionGain`` stays at PyBullet's
 0.1 (0.05 cures the 500 Hz chatter after a capture step but the walk reaches 1.59 sigma_y; the
-controller's ZMP low-pass cures it instead); ``frictionAnchor`` on the feet is available but off
-(it stops the creep, but with CFM the touch-downs bounce).
+controller's ZMP low-pass cures it instead); ``frictionAnchor`` on the feet is available but off:
+with ``frictionERP`` 0.005 (the default of ``friction_erp``) it meets the quiet-standing targets
+(with CFM alone a standing foot creeps 12-22 um/s at zero tangential force and the rigid posture's
+squeeze ratchets up to 117 N in 30 s) but capture-step landings bounce more (chatter samples 36 ->
+52 over 12 capture steps); at PyBullet's frictionERP 0.2 the touch-downs bounce.
 
 Floating-base conventions: PyBullet's base pose and velocity are those of the base link's
 INERTIAL frame (offset and, with ``URDF_USE_INERTIA_FROM_FILE``, rotated); pinocchio wants
@@ -61,10 +64,17 @@ class SimSettings:
             statically indeterminate leg-floor loop of double support into a determinate one
             (docs/contact.md).
         friction_anchor: PyBullet ``frictionAnchor`` on the feet (a contact point keeps its
-            anchor while it sticks instead of letting the foot creep).
+            anchor while it sticks instead of letting the foot creep). Set once at load: Bullet
+            keeps a sticking cached contact point as it is, so switching the anchor on at run time
+            (``changeDynamics``) has no effect on a foot already on the floor, and rebuilding the
+            foot's contact manifold to force it kicks the stance (measured, docs/contact.md).
         friction_erp: ``setPhysicsEngineParameter(frictionERP=...)``, the fraction of an anchored
             contact point's tangential drift corrected per step (it acts only with
-            ``friction_anchor``); None keeps PyBullet's default (0.2).
+            ``friction_anchor``; without it the runs are bit-identical); None keeps PyBullet's
+            default (0.2). 0.005: the drift an anchor lets through is the creep rate times
+            dt / frictionERP (~4 nm at 20 um/s), and an anchor displaced at an impact is pulled
+            back over ~0.2 s instead of 5 ms (0.2 makes touch-downs bounce, 0.002 drags the walk's
+            landed foot, 0.01-0.05 chatter more at capture-step landings).
     """
 
     dt_s: float = 0.001
@@ -76,7 +86,7 @@ class SimSettings:
     self_collision: bool = False
     global_cfm: float | None = 1e-5
     friction_anchor: bool = False
-    friction_erp: float | None = None
+    friction_erp: float | None = 0.005
 
     def __post_init__(self) -> None:
         from ..exceptions import ParameterError
