@@ -37,6 +37,7 @@ from .delay_schedule import delay_gains
 from .inner_loop import InnerLoopGains, ZmpInnerLoop
 from .interface import BodyTargets, ControllerContext, MeasuredState
 from .contact_stage import PART_CONFIGS, ContactStage, ContactStageConfig, _pop_config
+from .com_bias import ComBiasConfig, ComBiasEstimator
 from .robust import design_gains
 
 @dataclass(frozen=True)
@@ -76,7 +77,7 @@ OPTION_NAMES = ("observer_cutoff_hz", "k_z_per_s", "k_zmp", "capture_margin_m", 
                 "guard_trigger", "guard_margin_m", "guard_return_rate_per_s", "guard_hold_s", "guard_force_n",
                 "actuator_lead_s", "align_zmp_error", "delay_schedule", "design_delay_ms",
                 "schedule_gain_scale", "polygon") + STEP_OPTION_NAMES
-OPTION_NAMES = OPTION_NAMES + tuple(f.name for cls in PART_CONFIGS for f in fields(cls))
+OPTION_NAMES = OPTION_NAMES + tuple(f.name for cls in PART_CONFIGS + (ComBiasConfig,) for f in fields(cls))
 
 
 def _type_name(annotation: Any) -> str:
@@ -84,7 +85,7 @@ def _type_name(annotation: Any) -> str:
     return annotation if isinstance(annotation, str) else getattr(annotation, "__name__", str(annotation))
 
 
-_OPTION_TYPES = {f.name: _type_name(f.type) for cls in (InnerLoopGains, CaptureStepOptions) + PART_CONFIGS
+_OPTION_TYPES = {f.name: _type_name(f.type) for cls in (InnerLoopGains, CaptureStepOptions, ComBiasConfig) + PART_CONFIGS
                  for f in fields(cls)}
 _OPTION_TYPES["polygon"] = "str"
 _OPTION_TYPES["delay_schedule"] = "bool"
@@ -153,6 +154,7 @@ class TrackingController:
             raise ParameterError("controller_options.schedule_gain_scale", "must be >= 0")
         self._explicit = frozenset(options)
         self._step = _pop_config(CaptureStepOptions, options)
+        self._com_bias_config = _pop_config(ComBiasConfig, options)
         self.capture_steps: list = []
         self.contact_config = ContactStageConfig.pop_from(options)
         self.contact: ContactStage | None = None
@@ -172,6 +174,11 @@ class TrackingController:
         self.dt_s = float(context.dt_s)
         self._omega0 = float(params.omega0)
         self._mass_kg = float(params.mass_kg)
+        self.com_bias = ComBiasEstimator(self._com_bias_config, params.mass_kg, self._omega0, self.dt_s)
+        if self.com_bias.enabled:  # the CoM model bias estimate (:mod:`.com_bias`) corrects every CoM
+            self.com_bias.reset(state.com_in_world_m, state.zmp_in_world_m)
+            state = replace(state, com_in_world_m=self.com_bias.corrected(state.com_in_world_m))
+            context = replace(context, com_init_in_world_m=self.com_bias.corrected(context.com_init_in_world_m))
         self._reference = build_reference(context, state)
         self._cache_ref, self._cache = None, {}
         if self._polygon_mode is None:
@@ -199,7 +206,7 @@ class TrackingController:
                 admittance.internal_force_admittance_mps_per_n * self.delay_gains.admittance_scale)))
         self.contact = ContactStage(config, params.mass_kg, self._omega0, self.dt_s)
         self.contact.reset(self._reference, state)
-        return self._targets(0, np.asarray(state.com_in_world_m, dtype=float)[:2], None)
+        return self._targets(0, self.com_bias.commanded(np.asarray(state.com_in_world_m, dtype=float)[:2]), None)
 
     def step(self, state: MeasuredState) -> BodyTargets:
         """One 1 ms step: reference at sample k (a capture step inserted or settled) -> law (6)
@@ -209,7 +216,7 @@ class TrackingController:
             raise ParameterError("controller", "reset() must be called before step()")
         ref = self._reference
         k = min(int(round(state.time_s / self.dt_s)), ref.n - 1)
-        c = np.asarray(state.com_in_world_m, dtype=float)
+        c = self.com_bias.corrected(np.asarray(state.com_in_world_m, dtype=float))
         cd = np.asarray(state.com_vel_in_world_mps, dtype=float)
         planned = self._planned_support(ref, k)
         if self._step.capture_step and not ref.is_walking:
@@ -222,8 +229,10 @@ class TrackingController:
                 stepped = self._maybe_step(k, c, cd, planned)
                 if stepped is not ref:
                     ref, planned = stepped, self._planned_support(stepped, k)
-        x_hat = np.array([[c[0], cd[0]], [c[1], cd[1]]])
-        phi = np.array([[ref.com_m[k, 0], ref.com_vel_mps[k, 0]], [ref.com_m[k, 1], ref.com_vel_mps[k, 1]]])
+        (c0, c1), (cd0, cd1) = c[:2].tolist(), cd[:2].tolist()
+        (r0, r1), (rd0, rd1) = ref.com_m[k, :2].tolist(), ref.com_vel_mps[k, :2].tolist()
+        x_hat = np.array([[c0, cd0], [c1, cd1]])
+        phi = np.array([[r0, rd0], [r1, rd1]])
         u_des = self.law.zmp_command(ref.zmp_m[k], phi, x_hat)
         polygon = planned if self._polygon_mode == "planned" else state.support_polygon_in_world_m
         polygon = contact.support_polygon(k, ref, polygon)
@@ -234,8 +243,10 @@ class TrackingController:
         except ParameterError:  # measured polygon degenerate (a foot tipping on an edge): use the plan
             out = inner.step(u_des, zmp, c, cd, planned)
         self.last = out
+        com_target = self.com_bias.commanded(out.com_cmd_in_world_m)
+        inner.shift_frame(self.com_bias.update(out.force_hat_in_world_n, cd))
         contact.update(k, ref, state, out)
-        return self._targets(k, out.com_cmd_in_world_m, out.zmp_cmd_in_world_m)
+        return self._targets(k, com_target, out.zmp_cmd_in_world_m)
 
     # the contact parts, as attributes of the controller (tests and scripts read them)
     @property
@@ -292,10 +303,12 @@ class TrackingController:
         front or back edge of the planned support polygon (the ankles alone cannot capture it);
         returns the (possibly new) reference."""
         ref, opt = self._reference, self._step
-        xi = c[:2] + cd[:2] / self._omega0
+        (c0, c1), (cd0, cd1), w = c[:2].tolist(), cd[:2].tolist(), self._omega0
         hull = self._inner.hull(planned)
-        if support_region.signed_margin(xi, hull) >= opt.capture_step_trigger_m:
+        # xi = c + c_dot / omega0 on floats first (every standing step), as an array once it steps
+        if support_region.signed_margin((c0 + cd0 / w, c1 + cd1 / w), hull) >= opt.capture_step_trigger_m:
             return ref
+        xi = c[:2] + cd[:2] / self._omega0
         centre = hull.mean(axis=0)
         half = 0.5 * np.ptp(hull, axis=0)
         d = xi - centre
