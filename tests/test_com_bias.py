@@ -104,3 +104,21 @@ def test_the_estimator_removes_the_biased_models_zmp_offset():
     assert not slow.fell and offset(slow) < 3e-3                        # measured 1.4 mm (peak 15.3), off: 19.9
     again = _stand({"com_bias_time_constant_s": 0.3, "com_bias_initialise": False}, 0.01)
     assert np.array_equal(again.timeseries["zmp_contacts_m"], slow.timeseries["zmp_contacts_m"])
+
+
+def test_the_new_realism_campaigns_expand():
+    # the MuJoCo delay margins, the three-seed noise knob and the com_offset runs with the estimator
+    from pathlib import Path
+
+    from wholebody.campaign.case import expand
+    from wholebody.campaign.spec import load_campaign
+
+    root = Path(__file__).resolve().parent.parent / "scripts" / "campaigns"
+    mj = expand(load_campaign(root / "realism_delay_mujoco.yaml"))
+    assert len(mj) == 15 and {c.model().engine for c in mj} == {"mujoco"}
+    seeds = expand(load_campaign(root / "realism_noise_seeds.yaml"))
+    assert len({c.case_id for c in seeds}) == 27 and {c.model().seed for c in seeds} == {0, 1, 2}
+    for name, init in (("realism_com_offset_estimate.yaml", True), ("realism_com_offset_integrator.yaml", False)):
+        cases = expand(load_campaign(root / name))
+        assert len(cases) == 18
+        assert {c.model().controller_options["com_bias_initialise"] for c in cases} == {init}

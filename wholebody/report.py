@@ -27,6 +27,7 @@ KEY_SCENARIOS = (
     "worst_case_x_0p9_gamma", "worst_case_y_0p9_gamma", "worst_case_y_2p5_gamma",
     "stand_push_y_rectangle", "stand_push_y_torso", "walk_8_steps_lateral_push", "paper_lipm_reproduction",
     "realism/nominal_3ms_worst_case_x", "realism/nominal_3ms_worst_case_y", "realism/nominal_10ms_stand",
+    "realism/nominal_3ms_walk_8_steps_lateral_push",
 )
 COMPARE_SCENARIO = "compare_controllers"
 COMPARE_CONTROLLERS = ("robust", "hinf1", "hinf2", "hinf3", "hinf4", "dcm", "rigid")
