@@ -3,7 +3,8 @@
 Usage: python scripts/contact_targets.py [--friction F] [--only quiet,capture,walk,walk2,worst,rect]
        [--quiet-s 10] [--options 'key=value,...'] (controller options, Python literals)
        [--sim 'key=value,...'] (SimSettings fields overriding the defaults, e.g.
-       'friction_anchor=True,friction_erp=0.01')
+       'friction_anchor=True,friction_erp=0.01') [--gait 'key: value, ...'] (added to the walks'
+       gait mappings, e.g. 'zmp_transfer_s: 0.1')
 Engine PyBullet (SimSettings defaults unless --sim), oracle sensing. One line per run: fell, peak ZMP error
 (mm and sigma, whole run incl. t = 0), commanded-vs-measured RMS during pushes, the summary's
 contact entry, the measured ZMP std from 3 s on, the mean internal force over the last 0.5 s.
@@ -74,10 +75,12 @@ def main() -> None:
     ap.add_argument("--quiet-s", type=float, default=10.0)
     ap.add_argument("--options", default="")
     ap.add_argument("--sim", default="")
+    ap.add_argument("--gait", default="")
     a = ap.parse_args()
     options = eval(f"dict({a.options})")  # noqa: S307 (a measurement script, options typed by hand)
     SIM.update(eval(f"dict({a.sim})"))  # noqa: S307
     g = f"ground: {{friction: {a.friction}}}\n"
+    extra = f", {a.gait}" if a.gait else ""
     only = a.only.split(",")
     if "quiet" in only:
         for ctrl in ("rigid", "robust"):
@@ -89,11 +92,11 @@ def main() -> None:
                  f"  - {{start_s: 0.5, duration_s: 0.1, force_n: [{f}, 0, 0], profile: rectangle}}\n", options)
     if "walk" in only:
         line("walk 8 steps + 0.7 gamma_y half-sine", "robot: talos\ncontroller: robust\nduration_s: 8.5\n" + g +
-             "gait: {type: walk, n_steps: 8, step_length_m: 0.1, step_duration_s: 0.8}\npushes:\n"
+             f"gait: {{type: walk, n_steps: 8, step_length_m: 0.1, step_duration_s: 0.8{extra}}}\npushes:\n"
              "  - {start_s: 3.7, axis: y, energy_gamma: 0.7, profile: half_sine, duration_s: 0.2}\n", options)
     if "walk2" in only:  # the short walk of tests/test_wrench_distribution.py
         line("walk 2 steps", "robot: talos\ncontroller: robust\nduration_s: 2.4\n" + g +
-             "gait: {type: walk, n_steps: 2, step_length_m: 0.1, step_duration_s: 0.8}\n", options)
+             f"gait: {{type: walk, n_steps: 2, step_length_m: 0.1, step_duration_s: 0.8{extra}}}\n", options)
     if "worst" in only:
         for axis in "xy":
             line(f"worst case 0.9 gamma_{axis}", f"robot: talos\ncontroller: robust\nduration_s: 3.4\n{g}pushes:\n"

@@ -72,3 +72,21 @@ def test_bad_inputs(lipm):
         com_reference(np.zeros((3, 2)), lipm)
     with pytest.raises(ParameterError, match=r"^dt_s: must be a finite positive number, got 0$"):
         zmp_reference(plan_footsteps(), 0)
+
+
+def test_zmp_transfer_reaches_the_stance_foot_before_the_lift_off():
+    """``zmp_transfer_s`` (issue 10): mu moves over the first 0.1 s of each step's 0.2 s double
+    support and stays on the stance foot until the lift-off; without it mu arrives at the lift-off."""
+    dt = 0.001
+    whole = zmp_reference(plan_footsteps(n_steps=2), dt)
+    early = zmp_reference(plan_footsteps(n_steps=2, zmp_transfer_s=0.1), dt)
+    k0 = 1000  # the first double support: 1.0-1.2 s (initial stand 1 s), right foot at y = -0.09
+    assert early.zmp_m[k0 + 50, 1] == pytest.approx(-0.045, abs=1e-12)   # half-way at half the transfer
+    assert early.zmp_m[k0 + 100:k0 + 200, 1] == pytest.approx(-0.09, abs=1e-12)
+    assert whole.zmp_m[k0 + 100, 1] == pytest.approx(-0.045, abs=1e-12)
+    assert whole.zmp_m[k0 + 199, 1] == pytest.approx(-0.09 * 199 / 200, abs=1e-12)
+    assert (early.inside(early.zmp_m[:, 1], "y")).all()
+    k_ss = 1200  # single support and everything after the first step's transfer: unchanged
+    assert early.zmp_m[k_ss:k_ss + 600] == pytest.approx(whole.zmp_m[k_ss:k_ss + 600], abs=1e-12)
+    with pytest.raises(ParameterError, match="zmp_transfer_s"):
+        plan_footsteps(n_steps=2, zmp_transfer_s=0.25)

@@ -38,6 +38,8 @@ def test_energy_push_and_walk_gait_fields_of_later_issues_are_accepted():
     (BASE + "gait: {type: walk}\n", "gait.n_steps: is required when type is walk (an integer >= 1)"),
     (BASE + "gait: {type: walk, n_steps: 2, step_duration_s: 0.5, double_support_s: 0.5}\n",
      "gait.double_support_s: must be below step_duration_s=0.5, got 0.5"),
+    (BASE + "gait: {type: walk, n_steps: 2, zmp_transfer_s: 0.3}\n",
+     "gait.zmp_transfer_s: must be at most double_support_s=0.2, got 0.3"),
     (BASE + "gait: {type: run}\n", "gait.type: unknown value 'run' (allowed: stand or walk)"),
     (BASE + "seed: 1.5\n", "seed: must be an integer, got 1.5"),
     (BASE + "pushes:\n  - {start_s: 1, duration_s: 0.1}\n",

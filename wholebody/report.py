@@ -107,6 +107,8 @@ def shorten(scenario: Any, duration_s: float) -> Any:
             push["duration_s"] = min(push["duration_s"], 0.1)
     if data.get("gait", {}).get("type") == "walk":
         data["gait"].update(n_steps=1, step_duration_s=0.6, double_support_s=0.1, start_s=0.1)
+        if data["gait"].get("zmp_transfer_s") is not None:  # the cut's double support is 0.1 s
+            data["gait"]["zmp_transfer_s"] = min(data["gait"]["zmp_transfer_s"], 0.1)
         data["duration_s"] = max(duration_s, 1.0)
     return validate_scenario(data)
 

@@ -32,6 +32,9 @@ class SupportPhase:
         zmp_start_m, zmp_end_m: reference ZMP at the start and end (linear in between) [m].
         swing: the foot in the air during a single support (None in double support).
         swing_target: where the swing foot lands at end_s (None in double support).
+        zmp_transfer_s: the ZMP moves from ``zmp_start_m`` to ``zmp_end_m`` over the first
+            ``zmp_transfer_s`` of the phase and then stays at ``zmp_end_m`` (None: over the whole
+            phase).
     """
 
     start_s: float
@@ -41,6 +44,7 @@ class SupportPhase:
     zmp_end_m: tuple[float, float]
     swing: Footstep | None = None
     swing_target: Footstep | None = None
+    zmp_transfer_s: float | None = None
 
     @property
     def is_double_support(self) -> bool:
@@ -97,6 +101,7 @@ def plan_footsteps(
     foot_length_m: float = 0.23,
     foot_width_m: float = 0.14,
     first_swing: str = "left",
+    zmp_transfer_s: float | None = None,
 ) -> FootstepPlan:
     """A straight walk of ``n_steps`` steps starting and ending feet side by side.
 
@@ -107,6 +112,10 @@ def plan_footsteps(
 
     Args:
         step_width_m: lateral distance between the foot centres [m].
+        zmp_transfer_s: None (the ZMP moves over the whole double support), or the time over
+            which it moves to the next stance foot at the start of each step's double support;
+            it then stays there until the lift-off (issue 10: the unloading foot is lifted with
+            ~120 N when the ZMP reference reaches the stance foot only at the lift-off).
     """
     if isinstance(n_steps, bool) or not isinstance(n_steps, int) or n_steps < 1:
         raise ParameterError("n_steps", f"must be an integer >= 1, got {n_steps!r}")
@@ -123,6 +132,11 @@ def plan_footsteps(
     if double_support_s >= step_duration_s:
         raise ParameterError("double_support_s", f"must be shorter than step_duration_s={step_duration_s}, "
                                                  f"got {double_support_s}")
+    if zmp_transfer_s is not None:
+        zmp_transfer_s = _positive("zmp_transfer_s", zmp_transfer_s)
+        if zmp_transfer_s > double_support_s:
+            raise ParameterError("zmp_transfer_s", f"must be at most double_support_s={double_support_s}, "
+                                                   f"got {zmp_transfer_s}")
     if foot_width_m >= step_width_m:
         raise ParameterError("step_width_m", f"must exceed foot_width_m={foot_width_m} (feet would overlap), "
                                              f"got {step_width_m}")
@@ -143,7 +157,8 @@ def plan_footsteps(
         target_x = stance.position_m[0] if i == n_steps - 1 else stance.position_m[0] + step_length_m
         target = Footstep(len(footsteps), swing_side, (target_x, swing.position_m[1]))
         stance_zmp = stance.position_m
-        phases.append(SupportPhase(t, t + double_support_s, (feet["left"], feet["right"]), zmp, stance_zmp))
+        phases.append(SupportPhase(t, t + double_support_s, (feet["left"], feet["right"]), zmp, stance_zmp,
+                                   zmp_transfer_s=zmp_transfer_s))
         t += double_support_s
         ss = step_duration_s - double_support_s
         phases.append(SupportPhase(t, t + ss, (stance,), stance_zmp, stance_zmp, swing=swing, swing_target=target))

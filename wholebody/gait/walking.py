@@ -128,7 +128,7 @@ def standing_reference(context: Any, lipm: DiscreteLipm) -> WalkingReference:
 def walking_reference(context: Any, lipm: DiscreteLipm, *, n_steps: int, step_length_m: float = 0.1,
                       step_duration_s: float = 0.8, double_support_s: float = 0.2,
                       step_width_m: float | None = None, step_height_m: float = 0.05,
-                      start_s: float = 0.5) -> WalkingReference:
+                      start_s: float = 0.5, zmp_transfer_s: float | None = None) -> WalkingReference:
     """Straight walk of ``n_steps`` steps from the robot's initial stance (module docstring)."""
     com0, soles, corners, rot, trunk = _context_values(context)
     dt = float(context.dt_s)
@@ -143,7 +143,7 @@ def walking_reference(context: Any, lipm: DiscreteLipm, *, n_steps: int, step_le
     plan = plan_footsteps(n_steps=n_steps, step_length_m=step_length_m, step_width_m=step_width_m,
                           step_duration_s=step_duration_s, double_support_s=double_support_s,
                           initial_stand_s=start_s, final_stand_s=final_stand,
-                          foot_length_m=length, foot_width_m=width)
+                          foot_length_m=length, foot_width_m=width, zmp_transfer_s=zmp_transfer_s)
     origin = np.array([0.5 * (left0[0] + right0[0]), 0.5 * (left0[1] + right0[1])])
     zr = zmp_reference(plan, dt)
     if zr.zmp_m.shape[0] < n:

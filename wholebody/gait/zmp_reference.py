@@ -1,7 +1,7 @@
 """Reference ZMP mu of (5)-(6) from a footstep plan, and the support region at every instant.
 
 mu is the stance-foot centre in single support and moves linearly between foot centres in double
-support, so it is inside the support region (the convex hull of the feet in contact) at every
+support (over the whole double support, or over its first ``zmp_transfer_s`` and then stays), so it is inside the support region (the convex hull of the feet in contact) at every
 sample. The support region is reported per axis as the interval [support_min_m, support_max_m]
 (the projection of that hull on x and y), which is what Lemma 1 / Fig. 3 check per axis.
 """
@@ -65,7 +65,8 @@ def zmp_reference(plan: FootstepPlan, dt_s: float) -> ZmpReference:
         if end <= k:
             continue
         ts = t[k:end]
-        frac = (ts - phase.start_s) / (phase.end_s - phase.start_s)
+        span = phase.end_s - phase.start_s if phase.zmp_transfer_s is None else phase.zmp_transfer_s
+        frac = (ts - phase.start_s) / span
         a = np.array(phase.zmp_start_m)
         b = np.array(phase.zmp_end_m)
         zmp[k:end] = a + np.clip(frac, 0.0, 1.0)[:, None] * (b - a)

@@ -64,7 +64,7 @@ _CONFIG = ConfigDict(extra="forbid", allow_inf_nan=False, strict=True, frozen=Tr
 
 class Gait(BaseModel):
     """``{type: stand}`` or ``{type: walk, n_steps, step_length_m, step_duration_s,
-    double_support_s, step_width_m, step_height_m, start_s}``."""
+    double_support_s, step_width_m, step_height_m, start_s, zmp_transfer_s}``."""
 
     model_config = _CONFIG
 
@@ -76,6 +76,7 @@ class Gait(BaseModel):
     step_width_m: Optional[float] = Field(default=None, gt=0.0, le=0.6)
     step_height_m: Optional[float] = Field(default=None, ge=0.0, le=0.3)
     start_s: Optional[float] = Field(default=None, ge=0.0)
+    zmp_transfer_s: Optional[float] = Field(default=None, gt=0.0)
 
     @model_validator(mode="after")
     def _check(self) -> "Gait":
@@ -90,6 +91,9 @@ class Gait(BaseModel):
                 and self.double_support_s >= self.step_duration_s):
             raise ValueError(f"double_support_s: must be below step_duration_s={self.step_duration_s}, "
                              f"got {self.double_support_s}")
+        ds = 0.2 if self.double_support_s is None else self.double_support_s
+        if self.zmp_transfer_s is not None and self.zmp_transfer_s > ds:
+            raise ValueError(f"zmp_transfer_s: must be at most double_support_s={ds}, got {self.zmp_transfer_s}")
         return self
 
     def walk_parameters(self) -> dict[str, Any]:
