@@ -106,7 +106,8 @@ class MuJoCoBackend:
         """Views of the data arrays the per-step code reads, made once per compiled model (each
         ``d.<array>`` access builds a new numpy wrapper, ~0.3-1 us; MjData never reallocates)."""
         m, d, mujoco = self.m, self.d, self.mujoco
-        self._qpos, self._qvel = d.qpos, d.qvel
+        self._qpos, self._qvel, self._ctrl = d.qpos, d.qvel, d.ctrl
+        self._xipos, self._xfrc = d.xipos, d.xfrc_applied
         self._root_xmat = d.xmat[self.root_body].reshape(3, 3)
         contiguous = bool(np.all(np.diff(self.pin_q_indices) == 1) and np.all(np.diff(self.pin_v_indices) == 1))
         self._pin_q_slice = slice(int(self.pin_q_indices[0]), int(self.pin_q_indices[-1]) + 1) if contiguous else None
@@ -170,17 +171,16 @@ class MuJoCoBackend:
     def set_joint_targets(self, joint_positions: np.ndarray) -> None:
         """Position-servo targets of the actuated joints, in pinocchio joint order."""
         self._target[:] = joint_positions
-        self.d.ctrl[:] = self._target + self._integral
+        np.add(self._target, self._integral, out=self._ctrl)
 
     def apply_force(self, force_in_world_n: np.ndarray, point_in_world_m: np.ndarray, link: str | None = None) -> None:
         """Apply a world-frame force at a world point on ``link`` (base link if None) during
         the next step (accumulated, cleared after the step, like PyBullet)."""
         b = self.root_body if link is None else self.link_index_of(link)
-        d = self.d
-        f0, f1, f2 = (float(c) for c in force_in_world_n)
-        x0, x1, x2 = d.xipos[b].tolist()
-        p0, p1, p2 = (float(c) for c in point_in_world_m)
-        wrench = d.xfrc_applied[b]
+        f0, f1, f2 = np.asarray(force_in_world_n, dtype=float).tolist()
+        x0, x1, x2 = self._xipos[b].tolist()
+        p0, p1, p2 = np.asarray(point_in_world_m, dtype=float).tolist()
+        wrench = self._xfrc[b]
         wrench[:3] += (f0, f1, f2)
         wrench[3:] += _cross(p0 - x0, p1 - x1, p2 - x2, f0, f1, f2)
         self._pushed.add(b)
@@ -194,8 +194,8 @@ class MuJoCoBackend:
         """Advance the physics by one time step (see module docstring)."""
         mujoco, m, d = self.mujoco, self.m, self.d
         if self._integral_gain > 0.0:
-            self._integral += self._integral_gain * (self._target - d.qpos[self.mj_q_indices])
-            d.ctrl[:] = self._target + self._integral
+            self._integral += self._integral_gain * (self._target - self._qpos.take(self.mj_q_indices))
+            np.add(self._target, self._integral, out=self._ctrl)
         mujoco.mj_step(m, d)
         if self.settings.forward_after_step:
             mujoco.mj_forward(m, d)
