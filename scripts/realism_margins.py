@@ -21,6 +21,8 @@ KNOBS = {
     "com_offset": ("model_error.com_offset_m", "CoM model offset [m] (both axes)"),
     "com_offset_estimate": ("model_error.com_offset_m", "CoM model offset [m] (both axes), bias estimator from reset"),
     "com_offset_integrator": ("model_error.com_offset_m", "CoM model offset [m] (both axes), bias integrator alone"),
+    "com_offset_estimate_nominal_3ms": ("model_error.com_offset_m",
+                                        "CoM model offset [m] (both axes), bias estimator, nominal profile, 3 ms"),
     "delay_mujoco": ("sensing.delay_ms", "delay [ms] (oracle, MuJoCo)"),
     "nominal_delay_mujoco": ("sensing.delay_ms", "delay [ms] (estimated, nominal noise, MuJoCo)"),
     "noise_seeds": ("sensing.noise.scale", "noise [x nominal], seed (estimated, no delay)"),

@@ -122,3 +122,19 @@ def test_the_new_realism_campaigns_expand():
         cases = expand(load_campaign(root / name))
         assert len(cases) == 18
         assert {c.model().controller_options["com_bias_initialise"] for c in cases} == {init}
+
+
+@pytest.mark.physics
+def test_the_estimator_works_on_the_estimated_delayed_state():
+    # nominal profile with 3 ms: the start from c - p uses a noisy ZMP and a delayed loop follows
+    from wholebody.scenario.runner import run_scenario
+
+    r = run_scenario(validate_scenario({"robot": "talos", "controller": "robust", "duration_s": 1.0,
+                                        "model_error": {"com_offset_m": [0.0, 0.01]},
+                                        "sensing": {"estimator": "estimated", "noise": "nominal", "delay_ms": 3},
+                                        "controller_options": {"com_bias_time_constant_s": 0.5}}))
+    e = r.timeseries["zmp_contacts_m"][:, 1] - r.timeseries["zmp_ref_m"][:, 1]
+    assert not r.fell
+    # measured: mean of the last 0.2 s 0.37 mm, peak 3.9 mm (quiet standing under this profile peaks at
+    # 4-5 mm from the noise alone); without the estimator the offset is 2 b = 20 mm
+    assert abs(float(np.mean(e[-200:]))) < 1.5e-3 and float(np.nanmax(np.abs(e))) < 7e-3
