@@ -27,6 +27,7 @@ KEY_SCENARIOS = (
     "worst_case_x_0p9_gamma", "worst_case_y_0p9_gamma", "worst_case_y_2p5_gamma",
     "stand_push_y_rectangle", "stand_push_y_torso", "walk_8_steps_lateral_push", "paper_lipm_reproduction",
     "realism/nominal_3ms_worst_case_x", "realism/nominal_3ms_worst_case_y", "realism/nominal_10ms_stand",
+    "realism/nominal_3ms_walk_8_steps_lateral_push",
 )
 COMPARE_SCENARIO = "compare_controllers"
 COMPARE_CONTROLLERS = ("robust", "hinf1", "hinf2", "hinf3", "hinf4", "dcm", "rigid")
@@ -107,6 +108,8 @@ def shorten(scenario: Any, duration_s: float) -> Any:
             push["duration_s"] = min(push["duration_s"], 0.1)
     if data.get("gait", {}).get("type") == "walk":
         data["gait"].update(n_steps=1, step_duration_s=0.6, double_support_s=0.1, start_s=0.1)
+        if data["gait"].get("zmp_transfer_s") is not None:  # the cut's double support is 0.1 s
+            data["gait"]["zmp_transfer_s"] = min(data["gait"]["zmp_transfer_s"], 0.1)
         data["duration_s"] = max(duration_s, 1.0)
     return validate_scenario(data)
 
