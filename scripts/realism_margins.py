@@ -20,6 +20,8 @@ KNOBS = {
     "noise": ("sensing.noise.scale", "noise [x nominal] (estimated, no delay)"),
     "com_offset": ("model_error.com_offset_m", "CoM model offset [m] (both axes)"),
     "com_offset_estimate": ("model_error.com_offset_m", "CoM model offset [m] (both axes), bias estimator from reset"),
+    "com_offset_estimate_gated": ("model_error.com_offset_m",
+                                  "CoM model offset [m] (both axes), bias estimator with the 15 N gate"),
     "com_offset_integrator": ("model_error.com_offset_m", "CoM model offset [m] (both axes), bias integrator alone"),
     "com_offset_estimate_nominal_3ms": ("model_error.com_offset_m",
                                         "CoM model offset [m] (both axes), bias estimator, nominal profile, 3 ms"),
