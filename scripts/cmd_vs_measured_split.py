@@ -7,7 +7,7 @@ over the samples a push acts. This script splits it into the first ``--onset-ms`
 while the command ramps), and prints the measured-minus-commanded error at the first push
 sample, on each engine and on MuJoCo with the settings variants of docs/engines.md.
 
-    python scripts/cmd_vs_measured_split.py                       # the standing rectangles, cut to 1.5 s
+    python scripts/cmd_vs_measured_split.py                       # the standing rectangles, to 0.5 s after the push
     python scripts/cmd_vs_measured_split.py --only stand_push_y_rectangle --no-variants
 """
 
@@ -48,14 +48,15 @@ def split(timeseries: dict, axis: int, onset_samples: int) -> dict:
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--only", help="comma-separated scenario names (file stems)")
-    ap.add_argument("--max-duration", type=float, default=1.5)
+    ap.add_argument("--after-s", type=float, default=0.5,
+                    help="run until this long after the last push ends (pushes and gait kept as written)")
     ap.add_argument("--onset-ms", type=int, default=10)
     ap.add_argument("--no-variants", action="store_true")
+    ap.add_argument("--axes", default="push", help="'push' (the first push's axis) or any of x, y, e.g. 'xy'")
     args = ap.parse_args()
-    from wholebody.report import shorten
     from wholebody.scenario.loader import load_scenario
     from wholebody.scenario.runner import run_scenario
-    from wholebody.scenario.schema import with_engine
+    from wholebody.scenario.schema import scenario_to_dict, validate_scenario, with_engine
     from wholebody.sim.engines import default_settings
 
     names = [w.strip() for w in args.only.split(",")] if args.only else list(DEFAULT)
@@ -66,16 +67,26 @@ def main() -> None:
           "squares) | rest: RMS [mm] | rest: mean [mm] | error at the first push sample [mm] |")
     print("|---|---|---|---|---|---|---|---|---|")
     for name in names:
-        sc = shorten(load_scenario(LIBRARY / f"{name}.yaml"), args.max_duration)
-        force = np.array(sc.pushes[0].force_n)
-        axis = int(np.argmax(np.abs(force[:2])))
+        sc = load_scenario(LIBRARY / f"{name}.yaml")
+        data = scenario_to_dict(sc)
+        end = max(p["start_s"] + p.get("duration_s", 0.0) for p in data.get("pushes", []))
+        data["duration_s"] = min(data["duration_s"], end + args.after_s)
+        sc = validate_scenario(data)
+        push = sc.pushes[0]
+        if args.axes != "push":
+            axes = ["xy".index(a) for a in args.axes]
+        elif push.force_n is not None:
+            axes = [int(np.argmax(np.abs(np.array(push.force_n)[:2])))]
+        else:
+            axes = ["xy".index(push.axis)]
         for engine, vname, ov in variants:
             settings = replace(default_settings(engine, 0.001), **ov) if ov else None
             ts = run_scenario(with_engine(sc, engine), sim_settings=settings).timeseries
-            r = split(ts, axis, args.onset_ms)
-            print(f"| {name} | {'xy'[axis]} | {engine} | {vname} | {1e3 * r['rms_m']:.3f} | {1e3 * r['onset_rms_m']:.3f} "
-                  f"({r['onset_share']:.2f}) | {1e3 * r['rest_rms_m']:.3f} | {1e3 * r['rest_mean_m']:.3f} | "
-                  f"{1e3 * r['first_m']:.2f} |", flush=True)
+            for axis in axes:
+                r = split(ts, axis, args.onset_ms)
+                print(f"| {name} | {'xy'[axis]} | {engine} | {vname} | {1e3 * r['rms_m']:.3f} | "
+                      f"{1e3 * r['onset_rms_m']:.3f} ({r['onset_share']:.2f}) | {1e3 * r['rest_rms_m']:.3f} | "
+                      f"{1e3 * r['rest_mean_m']:.3f} | {1e3 * r['first_m']:.2f} |", flush=True)
 
 
 if __name__ == "__main__":
