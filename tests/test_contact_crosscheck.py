@@ -17,8 +17,8 @@ SCRIPT = Path(__file__).resolve().parent.parent / "scripts" / "contact_crosschec
 
 @pytest.mark.physics
 def test_capture_step_contact_fields_agree_with_ft_and_mujoco_kinematics():
-    """The 500 N capture step cut to 1.5 s (push, step, landing with slip): both methods give the
-    same internal force (1 % + 0.5 N), slip (0.05 mm: the sole series is one step ahead of the
+    """The 500 N capture step cut to 1.5 s by `shorten` (push at 0.3 s, step, landing with slip):
+    both methods give the same internal force (1 % + 0.5 N), slip (0.05 mm: the sole series is one step ahead of the
     forces, the touching-down foot moves ~0.04 mm in that step) and friction ratio (0.005);
     MuJoCo's sole xpos equals pinocchio's sole of the previous sample to 1e-9 m (xpos after
     mj_step is the kinematics of the step's start state)."""
