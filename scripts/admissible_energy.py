@@ -6,7 +6,7 @@ For each (controller, axis, shape) a bisection on E (the scenario's ``energy_gam
 largest E whose standing run keeps ``zmp_left_support`` false (the measured ZMP never reaches the
 edge of the support polygon) and does not fall, over the push and ``--settle`` seconds after it
 (a robot whose ZMP is still inside when a short run ends may fall a second later).
-``--criterion survived`` bisects on "no fall" and no chatter (``contact.chatter_fraction`` < 0.001;
+``--sim`` overrides PyBullet SimSettings fields (JSON). ``--criterion survived`` bisects on "no fall" and no chatter (``contact.chatter_fraction`` < 0.001;
 the survival limits of docs/closed_loop.md). ``--friction`` sets the scenario's ``ground.friction``. Shapes: ``worst_case`` (eq. (16) for the robust K), ``rectangle``
 and ``half_sine`` of ``--duration`` seconds (0.1 s), pushes at the CoM in +x / +y (axes ``x``, ``y``)
 or -x / -y (axes ``-x``, ``-y``: ``direction_deg`` 180 / 270, energy in units of gamma_x / gamma_y).
@@ -32,7 +32,7 @@ START_S = 0.3
 
 def _run_case(args: tuple) -> tuple:
     """One run -> (key, E, passed, fell, peak/sigma); ``passed`` per ``criterion`` (see main)."""
-    controller, axis, shape, E, duration, options, settle_s, criterion, friction = args
+    controller, axis, shape, E, duration, options, settle_s, criterion, friction, sim = args
     from wholebody.scenario.runner import run_scenario
     from wholebody.scenario.schema import Scenario
 
@@ -48,7 +48,14 @@ def _run_case(args: tuple) -> tuple:
         run_s = START_S + 3.2 + settle_s  # the worst case lasts ~3.1 s (its end is the predicted peak)
     sc = Scenario.model_validate({"robot": "talos", "controller": controller, "duration_s": run_s,
                                   "gait": {"type": "stand"}, "pushes": [push], "ground": {"friction": friction}})
-    s = run_scenario(sc, controller_options=options or None).summary
+    sim_settings = None
+    if sim:
+        from dataclasses import replace
+
+        from wholebody.sim.backend import SimSettings
+
+        sim_settings = replace(SimSettings(), **sim)
+    s = run_scenario(sc, controller_options=options or None, sim_settings=sim_settings).summary
     z = s["zmp"][axis.lstrip("-")]
     # a run that falls later counts as leaving: the ZMP of a falling robot leaves the polygon
     # and a survival counts only where the run is free of chatter (issue 10: after a capture step the
@@ -104,6 +111,7 @@ def main() -> None:
                     help="inside: ZMP strictly inside and no fall; survived: no fall")
     ap.add_argument("--jobs", type=int, default=2)
     ap.add_argument("--friction", type=float, default=1.0, help="ground friction (scenario ground.friction)")
+    ap.add_argument("--sim", default="{}", help="PyBullet SimSettings overrides as JSON, e.g. '{\"friction_anchor\": true}'")
     ap.add_argument("--md", help="write the Markdown table here")
     ap.add_argument("--json", help="write the raw results here")
     a = ap.parse_args()
@@ -119,8 +127,9 @@ def main() -> None:
     with ProcessPoolExecutor(a.jobs) as pool:
         # check the bracket ends first, then bisect (geometric midpoints)
         opts = json.loads(a.options)
+        sim = json.loads(a.sim)
         tasks = [(k[0], k[1], k[2], E, a.duration, opts if k[0] != "rigid" else {}, a.settle, a.criterion,
-                  a.friction) for k in keys for E in (lo[k], hi[k])]
+                  a.friction, sim) for k in keys for E in (lo[k], hi[k])]
         ends = {}
         for key, E, inside, fell, peak in pool.map(_run_case, tasks):
             log.append((key, E, inside, fell, peak))
@@ -138,7 +147,7 @@ def main() -> None:
                 open_keys.append(k)
         for it in range(a.iterations):
             tasks = [(k[0], k[1], k[2], math.sqrt(lo[k] * hi[k]), a.duration, opts if k[0] != "rigid" else {},
-                      a.settle, a.criterion, a.friction) for k in open_keys]
+                      a.settle, a.criterion, a.friction, sim) for k in open_keys]
             for key, E, inside, fell, peak in pool.map(_run_case, tasks):
                 log.append((key, E, inside, fell, peak))
                 print("run", *key, f"E={E:.4f}", "pass" if inside else "fail", "fell" if fell else "",
