@@ -135,3 +135,16 @@ def test_ground_friction_reaches_the_simulator_and_stays_out_of_default_case_ids
             assert b.p.getDynamicsInfo(b.robot, link, physicsClientId=b.client)[1] * floor == pytest.approx(0.7)
     finally:
         run.close()
+
+
+def test_friction_erp_is_validated_and_inert_without_anchors():
+    """``SimSettings.friction_erp`` must be in (0, 1] (one-line ParameterError naming the field);
+    without ``friction_anchor`` it changes nothing (measured bit-identical: docs/contact.md)."""
+    from wholebody.exceptions import ParameterError
+    from wholebody.sim.backend import SimSettings
+
+    for bad in (0.0, -0.1, 1.5):
+        with pytest.raises(ParameterError, match="sim.friction_erp"):
+            SimSettings(friction_erp=bad)
+    assert SimSettings().friction_erp == 0.005 and SimSettings().friction_anchor is False
+    assert SimSettings(friction_erp=None).friction_erp is None
