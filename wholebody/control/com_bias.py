@@ -15,8 +15,8 @@ c_hat = c_meas - b_hat handed to the law (6) and to the observer,
 
 The correction is applied at both ends of the controller: c_hat = c_meas - b_hat in, and
 c_cmd + b_hat out to the IK (:meth:`ComBiasEstimator.commanded`), so that the controller works in
-the true frame once b_hat = b (correcting the measurement alone leaves a |b| ZMP offset: measured,
-docs/realism.md). When b_hat moves by db the inner loop's commanded CoM (a state of the corrected
+the true frame once b_hat = b (correcting the measurement alone leaves a |b| ZMP offset, and with
+the start from c - p it made the biased runs fall: docs/realism.md). When b_hat moves by db the inner loop's commanded CoM (a state of the corrected
 frame) moves by -db, so the physical CoM target stays continuous: the measured ZMP answers a
 commanded-CoM step at once (|P| ~ 300-400 m/m, docs/realism.md), and shifting the frame under the
 command made the 100 N rectangle's cmd-vs-measured ZMP 12 mm RMS (measured). The estimator integrates the observed force into the bias estimate,
