@@ -64,6 +64,9 @@ def test_sections_and_images(report):
     verdicts = [line for line in text.splitlines() if line.startswith("- `paper_lipm_reproduction`")]
     assert len(verdicts) == 2 and all(v.endswith("**bound holds**") for v in verdicts)
     assert text.index("## Verdict") < text.index("## 1. Synthesis")
+    from wholebody.report import CAMPAIGN_HINT
+
+    assert CAMPAIGN_HINT in text  # no --campaign: one line says which command adds section 7
 
 
 def test_comparison_rows_match_the_runs(report):

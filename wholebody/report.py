@@ -5,7 +5,8 @@ Sections: (1) synthesis, paper vs certified optimum (Theorem 1, certificate (12)
 (2) the LIPM reproduction of Section IV (paper robot, :mod:`wholebody.reproduce`);
 (3) the key full-body scenarios of ``scripts/scenarios``; (4) the theory-to-full-body
 ratios (measured peak ZMP error / the same push on the LIPM); (5) the full-body controller
-comparison (the paper's Tables II/III on the full body); (6) the plots, embedded.
+comparison (the paper's Tables II/III on the full body); (6) the plots, embedded; (7) the
+survival maps of the campaign result stores given with ``--campaign DIR``.
 
 Every number is computed in the run that writes the page; nothing is typed in except the
 paper's printed values, which are labelled as such.
@@ -61,6 +62,8 @@ class ReportOptions:
         engine: physics engine of every Talos run (None: each scenario's own ``engine``).
         cross_engine: section 3b, every Talos scenario of section 3 also run on the other
             engine, side by side.
+        campaigns: campaign result stores (``wholebody sweep CAMPAIGN --out DIR`` directories),
+            one section 7 entry each: survival maps and admissible energies (``--campaign DIR``).
     """
 
     scenarios: tuple[str, ...] = KEY_SCENARIOS
@@ -72,6 +75,7 @@ class ReportOptions:
     scenario_dir: Path = LIBRARY_DIR
     engine: str | None = None
     cross_engine: bool = True
+    campaigns: tuple[Path, ...] = ()
 
 
 @dataclass
@@ -440,6 +444,8 @@ def write_report(out_dir: str | Path, options: ReportOptions = ReportOptions(), 
         raise ParameterError("out", f"{out} exists and is not a directory")
     for name in (*options.scenarios, *([options.compare_scenario] if options.compare_scenario else [])):
         _load(name, options)  # fail on a bad name before the long runs
+    for store_dir in options.campaigns:
+        check_campaign_store(store_dir)
     out.mkdir(parents=True, exist_ok=True)
     from . import __version__
 
@@ -467,6 +473,140 @@ def write_report(out_dir: str | Path, options: ReportOptions = ReportOptions(), 
     page.add("## 6. Plots", "")
     for name, png in results.get("_plots", []):
         page.add(f"### {name}: {png[:-4].replace('_', ' ')}", "", f"![{name} {png}](runs/{name}/{png})", "")
+    _campaigns_section(page, out, options.campaigns)
     path = out / "report.md"
     path.write_text("\n".join(page.lines).rstrip() + "\n")
     return path
+
+
+CAMPAIGN_HINT = ("No campaign survival maps in this report: `wholebody report --campaign DIR` (repeatable) adds "
+                 "one section per result store of `wholebody sweep CAMPAIGN --out DIR`.")
+
+
+def check_campaign_store(store_dir: str | Path) -> Path:
+    """``store_dir`` if it is a campaign result store with at least one stored part, else the
+    one-line :class:`ParameterError` naming ``campaign``."""
+    from .campaign.store import PART_GLOB, RESULTS_NAME
+
+    path = Path(store_dir)
+    if not path.is_dir():
+        raise ParameterError("campaign", f"{path} is not a directory (give the --out DIR of `wholebody sweep`)")
+    results = path / RESULTS_NAME
+    if not results.is_dir() or not any(results.glob(PART_GLOB)):
+        raise ParameterError("campaign", f"{path} is not a campaign result store (no {RESULTS_NAME}/{PART_GLOB}; "
+                                         "write one with `wholebody sweep CAMPAIGN --out DIR`)")
+    return path
+
+
+@dataclass(frozen=True)
+class CampaignFacts:
+    """What a result store's rows say about the campaign (for the section header).
+
+    Attributes:
+        name: ``campaign.json``'s name (the directory name when absent).
+        robots, engines, profiles, controllers: distinct values over the rows (engine ``LIPM``
+            for ``robot: paper``, which runs no physics engine; the push profile of push 0).
+        n_cases, n_ok, n_error: row counts.
+        code_versions: distinct (code_version, code_source_hash, code_git_commit) -> row count.
+    """
+
+    name: str
+    robots: tuple[str, ...]
+    engines: tuple[str, ...]
+    profiles: tuple[str, ...]
+    controllers: tuple[str, ...]
+    n_cases: int
+    n_ok: int
+    n_error: int
+    code_versions: tuple[tuple[tuple[str | None, str | None, str | None], int], ...]
+
+
+def campaign_facts(store_dir: Path, rows: list[dict[str, Any]]) -> CampaignFacts:
+    """:class:`CampaignFacts` of the result rows ``rows`` of ``store_dir``."""
+    import json
+
+    from .scenario.schema import DEFAULT_ENGINE
+
+    name = store_dir.name
+    record = store_dir / "campaign.json"
+    if record.is_file():
+        try:
+            name = str(json.loads(record.read_text()).get("name") or name)
+        except (ValueError, AttributeError):
+            pass
+    robots, engines, profiles, controllers = set(), set(), set(), set()
+    versions: dict[tuple[str | None, str | None, str | None], int] = {}
+    for row in rows:
+        scenario = json.loads(row["scenario_json"]) if row.get("scenario_json") else {}
+        robot = str(scenario.get("robot", "?"))
+        robots.add(robot)
+        engines.add("LIPM" if robot == "paper" else str(scenario.get("engine") or DEFAULT_ENGINE))
+        pushes = scenario.get("pushes") or []
+        if pushes:
+            profiles.add(str(pushes[0].get("profile", "rectangle")))
+        controllers.add(str(row.get("controller") or scenario.get("controller") or "?"))
+        key = (row.get("code_version"), row.get("code_source_hash"), row.get("code_git_commit"))
+        versions[key] = versions.get(key, 0) + 1
+    n_ok = sum(row.get("status") == "ok" for row in rows)
+    return CampaignFacts(name=name, robots=tuple(sorted(robots)), engines=tuple(sorted(engines)),
+                         profiles=tuple(sorted(profiles)), controllers=tuple(sorted(controllers)),
+                         n_cases=len(rows), n_ok=n_ok, n_error=len(rows) - n_ok,
+                         code_versions=tuple(sorted(versions.items(), key=lambda kv: -kv[1])))
+
+
+def _campaigns_section(page: _Page, out_dir: Path, campaigns: tuple[Path, ...]) -> None:
+    """Section 7: per result store, its facts, the admissible energy per controller and direction
+    (:func:`wholebody.campaign.summaries.survival_table`, both criteria) and the survival maps
+    drawn by :func:`wholebody.campaign.summaries.write_plots` into ``out_dir/campaigns/<name>/``."""
+    if not campaigns:
+        page.add("## 7. Campaign survival maps", "", CAMPAIGN_HINT)
+        return
+    from .campaign.store import read_results
+    from .campaign.summaries import case_views, survival_table, write_plots
+
+    page.add("## 7. Campaign survival maps", "",
+             "Admissible push energy (energy_l2 of push 0, paper sense) per controller and direction: the largest "
+             "tested energy with every smaller tested energy passing, pooled over the other grid entries "
+             "(docs/campaigns.md, Summaries); `>=`: nothing failed (lower bound), `<`: the smallest tested "
+             "energy failed. ZMP inside: the measured ZMP stayed strictly inside the support polygon; "
+             "survived: no fall.", "")
+    used: set[str] = set()
+    for store_dir in campaigns:
+        store_dir = check_campaign_store(store_dir)
+        rows = read_results(store_dir).to_pylist()
+        facts = campaign_facts(store_dir, rows)
+        views = case_views(rows)
+        l2, gamma = survival_table(views, units="l2"), survival_table(views, units="gamma")
+        folder = _unique("".join(ch if ch.isalnum() or ch in "-_" else "_" for ch in facts.name), used)
+        dest = out_dir / "campaigns" / folder
+        dest.mkdir(parents=True, exist_ok=True)
+        pngs = write_plots(l2, gamma, dest)
+        versions = "; ".join(f"{v or 'unknown'} (source {h or '?'}, git {g or '?'}): {n} row(s)"
+                             for (v, h, g), n in facts.code_versions)
+        page.add(f"### {facts.name}", "",
+                 f"Store `{store_dir}`: {facts.n_cases} cases ({facts.n_ok} ok, {facts.n_error} error). "
+                 f"Robot {', '.join(facts.robots)}; engine {', '.join(facts.engines)}; push profile "
+                 f"{', '.join(facts.profiles) or '-'}; controllers {', '.join(facts.controllers)}.", "",
+                 f"Code version of the rows: {versions}.", "")
+        table_rows = []
+        for ctrl, by_dir in sorted(l2.items()):
+            for direction, adm in by_dir.items():
+                g = (gamma.get(ctrl) or {}).get(direction)
+                table_rows.append([ctrl, f"{direction:g}", adm["inside"].text(), adm["survived"].text(),
+                                   str(adm["inside"].n_tested), g["inside"].text() if g else "-",
+                                   g["survived"].text() if g else "-"])
+        if table_rows:
+            page.table(["controller", "direction [deg]", "ZMP inside: energy_l2", "survived: energy_l2", "tested",
+                        "ZMP inside [gamma]", "survived [gamma]"], table_rows)
+        else:
+            page.add("(no ok row with a push direction and energy: no table)", "")
+        for png in pngs:
+            page.add(f"![{facts.name} {png.stem}](campaigns/{folder}/{png.name})", "")
+
+
+def _unique(name: str, used: set[str]) -> str:
+    out, k = name or "campaign", 2
+    while out in used:
+        out, k = f"{name}_{k}", k + 1
+    used.add(out)
+    return out

@@ -193,24 +193,34 @@ def write_summaries(out_dir: str | Path) -> list[Path]:
     table = read_results(out_dir)
     rows = table.to_pylist()
     views = case_views(rows)
-    written: list[Path] = []
     l2 = survival_table(views, units="l2")
     gamma = survival_table(views, units="gamma")
+    written = write_plots(l2, gamma, out_dir)
+    md = out_dir / "summary.md"
+    md.write_text(markdown_summary(rows, l2, _per_axis(gamma), gamma))
+    written.append(md)
+    return written
+
+
+def write_plots(l2: dict[str, dict[float, dict[str, Admissible]]],
+                gamma: dict[str, dict[float, dict[str, Admissible]]], dest_dir: str | Path) -> list[Path]:
+    """Draw ``survival_<controller>.png`` (from ``l2``, the ``units="l2"`` :func:`survival_table`)
+    and ``admissible_vs_gamma.png`` (from ``gamma``, the ``units="gamma"`` one, when an axis has
+    entries) into ``dest_dir``; returns the written paths."""
+    dest_dir = Path(dest_dir)
+    written: list[Path] = []
     if l2:
         plt = _pyplot()
         for ctrl, by_dir in l2.items():
-            path = out_dir / f"survival_{_safe(ctrl)}.png"
+            path = dest_dir / f"survival_{_safe(ctrl)}.png"
             _plot_survival(plt, ctrl, by_dir, path)
             written.append(path)
     per_axis = _per_axis(gamma)
     if per_axis:
         plt = _pyplot()
-        path = out_dir / "admissible_vs_gamma.png"
+        path = dest_dir / "admissible_vs_gamma.png"
         _plot_axis(plt, per_axis, path)
         written.append(path)
-    md = out_dir / "summary.md"
-    md.write_text(markdown_summary(rows, l2, per_axis, gamma))
-    written.append(md)
     return written
 
 

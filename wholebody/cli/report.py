@@ -22,6 +22,9 @@ def add_parser(subparsers: argparse._SubParsersAction) -> None:
     p.add_argument("--no-cross-engine", action="store_true",
                    help="skip section 3b (each Talos scenario also run on the other engine)")
     p.add_argument("--engine", help="physics engine of every Talos run (pybullet | mujoco; default: the scenario's)")
+    p.add_argument("--campaign", action="append", default=[], metavar="DIR",
+                   help="campaign result store (the --out DIR of `wholebody sweep`): adds its survival maps and "
+                        "admissible energies (repeatable)")
     p.set_defaults(func=main)
 
 
@@ -54,6 +57,10 @@ def main(args: argparse.Namespace) -> int:
         if args.engine not in ENGINES:
             raise ParameterError("engine", f"unknown value {args.engine!r} (allowed: {' or '.join(ENGINES)})")
         options = replace(options, engine=args.engine)
+    if args.campaign:
+        from pathlib import Path
+
+        options = replace(options, campaigns=tuple(Path(d) for d in args.campaign))
     command = ["wholebody", "report", *sys.argv[2:]] if sys.argv[1:2] == ["report"] else None
     path = write_report(args.out, options, log=lambda line: print(line, file=sys.stderr, flush=True),
                         progress=sys.stderr.isatty(), command=command)
