@@ -35,17 +35,9 @@ def _timed(acc: dict, name: str, fn):
     return wrapper
 
 
-def main() -> None:
-    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    ap.add_argument("--engine", default="mujoco", choices=("mujoco", "pybullet"))
-    ap.add_argument("--scenario", default="scripts/scenarios/worst_case_y_0p9_gamma.yaml")
-    ap.add_argument("--steps", type=int, default=2000)
-    args = ap.parse_args()
-    # the project's loader (YAML 1.2 floats: `1e3` is a number, as in `wholebody run`)
-    spec = load_yaml(pathlib.Path(args.scenario).read_text())
-    spec["engine"] = args.engine
-    spec["duration_s"] = max(float(spec.get("duration_s", 0.0)), args.steps / 1000.0 + 0.01)
-    run = TalosRun(validate_scenario(spec))
+def instrument(run: TalosRun) -> dict[str, float]:
+    """Wrap each part of ``run`` in a timer and take its first step (it creates the IK); returns
+    the accumulator (seconds per part, summed over the calls since the caller last zeroed it)."""
     acc = dict.fromkeys(PARTS, 0.0)
     run.backend.step = _timed(acc, "physics", run.backend.step)
     run.backend.set_joint_targets = _timed(acc, "send", run.backend.set_joint_targets)
@@ -59,6 +51,21 @@ def main() -> None:
         ik = run.ik
         ik.set_targets = _timed(acc, "ik", ik.set_targets)
         ik.solve = _timed(acc, "ik", ik.solve)
+    return acc
+
+
+def main() -> None:
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--engine", default="mujoco", choices=("mujoco", "pybullet"))
+    ap.add_argument("--scenario", default="scripts/scenarios/worst_case_y_0p9_gamma.yaml")
+    ap.add_argument("--steps", type=int, default=2000)
+    args = ap.parse_args()
+    # the project's loader (YAML 1.2 floats: `1e3` is a number, as in `wholebody run`)
+    spec = load_yaml(pathlib.Path(args.scenario).read_text())
+    spec["engine"] = args.engine
+    spec["duration_s"] = max(float(spec.get("duration_s", 0.0)), args.steps / 1000.0 + 0.01)
+    run = TalosRun(validate_scenario(spec))
+    acc = instrument(run)
     per_step = {name: [] for name in (*PARTS, "rest", "non-physics", "full step")}
     for k in range(1, args.steps):
         for name in PARTS:

@@ -30,14 +30,6 @@ import subprocess
 import sys
 import time
 
-SCENARIO = """
-robot: talos
-controller: robust
-engine: {engine}
-duration_s: {duration}
-pushes:
-  - {{start_s: 0.5, duration_s: 0.1, force_n: [0, 60, 0], profile: rectangle}}
-"""
 
 
 def worker(engine: str, n_steps: int, scenario_path: str | None, parts: bool) -> None:
@@ -53,6 +45,8 @@ def worker(engine: str, n_steps: int, scenario_path: str | None, parts: bool) ->
         spec["engine"] = engine
         spec["duration_s"] = max(float(spec.get("duration_s", 0.0)), duration)
     else:
+        from bench_engines import SCENARIO  # the same run as bench_engines.py
+
         spec = load_yaml(SCENARIO.format(engine=engine, duration=duration))
     run = TalosRun(validate_scenario(spec))
     physics = [0.0]
@@ -66,20 +60,9 @@ def worker(engine: str, n_steps: int, scenario_path: str | None, parts: bool) ->
     run.backend.step = timed_step
     acc = None
     if parts:
-        from bench_loop_parts import PARTS, _timed
+        from bench_loop_parts import instrument
 
-        acc = dict.fromkeys(PARTS, 0.0)
-        run.backend.step = _timed(acc, "physics", run.backend.step)
-        run.backend.set_joint_targets = _timed(acc, "send", run.backend.set_joint_targets)
-        run.sensors.read = _timed(acc, "readout", run.sensors.read)
-        run._record = _timed(acc, "record", run._record)
-        run.fall.update = _timed(acc, "fall", run.fall.update)
-        run.sensing.step = _timed(acc, "sensing", run.sensing.step)
-        run.controller.step = _timed(acc, "controller", run.controller.step)
-        run.step(0)  # creates the IK
-        if run.ik is not None:
-            run.ik.set_targets = _timed(acc, "ik", run.ik.set_targets)
-            run.ik.solve = _timed(acc, "ik", run.ik.solve)
+        acc = instrument(run)
     k = 1 if parts else 0
     print("ready", flush=True)
     for line in sys.stdin:

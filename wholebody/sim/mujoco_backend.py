@@ -248,37 +248,17 @@ class MuJoCoBackend:
             return out
         floor, sides = self.floor_geom, self._foot_side_of_geom
         con = d.contact  # the contact arrays at once (one wrapper per contact costs ~4 us)
-        geom = con.geom
+        efc = None
         if self._elliptic:
             # elliptic cones: mj_contactForce copies efc_force[efc_address : +dim] (same bits); read
             # the contact arrays once and loop on floats (numpy per contact is slower for <= 8)
             dims, adrs = con.dim.tolist(), con.efc_address.tolist()
             if min(dims) == 3 and min(adrs) >= 0:
                 efc = d.efc_force.tolist()
-                frames, positions = con.frame.tolist(), con.pos.tolist()
-                for i, (g1, g2) in enumerate(geom.tolist()):
-                    if g1 == floor:
-                        g, sign = g2, 1.0
-                    elif g2 == floor:
-                        g, sign = g1, -1.0
-                    else:
-                        continue
-                    side = sides.get(g)
-                    if side is None:
-                        continue
-                    a = adrs[i]
-                    fn, t1, t2 = efc[a], efc[a + 1], efc[a + 2]
-                    fr = frames[i]
-                    f = (sign * (fn * fr[0] + t1 * fr[3] + t2 * fr[6]),
-                         sign * (fn * fr[1] + t1 * fr[4] + t2 * fr[7]),
-                         sign * (fn * fr[2] + t1 * fr[5] + t2 * fr[8]))
-                    x, y, z = positions[i]
-                    out[side].append((x, y, z, fn, f))
-                return out
         w = self._wrench
         contact_force, m = self._contact_force, self.m
         frames, positions = con.frame.tolist(), con.pos.tolist()
-        for i, (g1, g2) in enumerate(geom.tolist()):
+        for i, (g1, g2) in enumerate(con.geom.tolist()):
             if g1 == floor:
                 g, sign = g2, 1.0
             elif g2 == floor:
@@ -288,9 +268,13 @@ class MuJoCoBackend:
             side = sides.get(g)
             if side is None:
                 continue
-            contact_force(m, d, i, w)
+            if efc is not None:
+                a = adrs[i]
+                fn, t1, t2 = efc[a], efc[a + 1], efc[a + 2]
+            else:
+                contact_force(m, d, i, w)
+                fn, t1, t2 = w[:3].tolist()
             fr = frames[i]
-            fn, t1, t2 = w[:3].tolist()
             f = (sign * (fn * fr[0] + t1 * fr[3] + t2 * fr[6]),
                  sign * (fn * fr[1] + t1 * fr[4] + t2 * fr[7]),
                  sign * (fn * fr[2] + t1 * fr[5] + t2 * fr[8]))
