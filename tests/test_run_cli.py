@@ -54,7 +54,7 @@ def test_json_summary_has_the_issue_fields(tmp_path):
     ("robot: talos\ncontroller: rigid\nduration_s: -2\n", "error: duration_s: must be > 0.0, got -2"),
     ("robot: talos\ncontroller: rigid\nduration_s: 2\nwind: 3\n",
      "error: wind: unknown key (allowed: robot, controller, duration_s, seed, gait, pushes, controller_options, sensing, model_error, payload, "
-     "engine, ground)"),
+     "engine, ground, sim)"),
     ("robot: talos\ncontroller: [rigid\n",
      "error: scenario: YAML syntax error at line 3, column 1: expected ',' or ']', but got '<stream end>'"),
     ("robot: talos\ncontroller: rigid\nduration_s: 1\npushes:\n  - {start_s: 0.5, duration_s: 0.1, "

@@ -15,7 +15,7 @@ PUSH = BASE + "pushes:\n  - "
 
 CASES = {
     "unknown key": (BASE + "colour: red\n",
-                    "colour: unknown key (allowed: robot, controller, duration_s, seed, gait, pushes, controller_options, sensing, model_error, payload, engine, ground)"),
+                    "colour: unknown key (allowed: robot, controller, duration_s, seed, gait, pushes, controller_options, sensing, model_error, payload, engine, ground, sim)"),
     "unknown push key": (PUSH + "{start_s: 1.0, duration_s: 0.1, force_n: [0, 10, 0], strength: 3}\n",
                          "pushes.0.strength: unknown key (allowed: start_s, duration_s, profile, force_n, axis, "
                          "energy_gamma, link, direction_deg)"),

@@ -337,7 +337,7 @@ def _cross_engine_section(page: _Page, options: ReportOptions, results: dict, lo
                           progress: bool) -> None:
     """Section 3b: each Talos scenario of section 3 on both engines (the run of section 3 is
     reused for its own engine); a row per engine, flagged where a figure differs by > 10 %."""
-    from .scenario.schema import ENGINES, with_engine
+    from .scenario.schema import ENGINES, Sim, with_engine
 
     page.add("## 3b. Cross-engine agreement (PyBullet and MuJoCo)", "",
              "The same scenario on both physics engines (docs/engines.md: servo and contact models, why they "
@@ -353,7 +353,9 @@ def _cross_engine_section(page: _Page, options: ReportOptions, results: dict, lo
         for engine in ENGINES:
             if engine not in summaries:
                 log(f"report: running {name} on {engine}")
-                summaries[engine] = _run(with_engine(scenario, engine), progress).summary
+                # PyBullet's own settings (scenario key sim: friction anchors) have no MuJoCo counterpart
+                other = scenario if engine == "pybullet" else scenario.model_copy(update={"sim": Sim()})
+                summaries[engine] = _run(with_engine(other, engine), progress).summary
         vals = {e: _engine_row_values(summaries[e]) for e in ENGINES}
         flags = _differing(vals[ENGINES[0]], vals[ENGINES[1]])
         for engine in ENGINES:

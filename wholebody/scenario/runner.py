@@ -282,6 +282,11 @@ class TalosRun:
         # the scenario's ground.friction is the floor's friction, also with explicit settings
         settings = replace(sim_settings or default_settings(scenario.engine, params.dt_s),
                            lateral_friction=scenario.ground.friction)
+        # the scenario's sim keys (PyBullet only, the schema checks) override the settings where set
+        if scenario.sim.friction_anchor:
+            settings = replace(settings, friction_anchor=True)
+        if scenario.sim.friction_erp is not None:
+            settings = replace(settings, friction_erp=scenario.sim.friction_erp)
         self.settings = settings
         self.dt = dt = settings.dt_s
         self.n_steps = n_steps = int(round(scenario.duration_s / dt))
@@ -409,6 +414,7 @@ class TalosRun:
         )
         _closed_loop_fields(summary, ts, self)
         summary["contact"] = _contact_fields(ts, self, summary)
+        summary["sim"] = _sim_fields(self.settings)
         summary["controller_options"] = dict(self.controller_options)
         summary["estimation"] = self.sensing.summary()
         return RunResult(summary=summary, timeseries=ts, metadata=metadata, fell=bool(summary["fell"]))
@@ -492,6 +498,15 @@ def _contact_fields(ts: dict, run: "TalosRun", summary: dict) -> dict:
     metrics = contact_metrics({name: ts[name][:n] for name in ("force_left_n", "force_right_n", "sole_left_m",
                                                                  "sole_right_m")}, weight_n, run.dt, planned)
     return {**metrics.as_dict(), "friction": float(run.scenario.ground.friction)}
+
+
+def _sim_fields(settings: Any) -> dict | None:
+    """Summary entry ``sim``: the PyBullet friction-anchor settings the run used (scenario key
+    ``sim``, or explicit ``SimSettings``); None for engines without them (MuJoCo)."""
+    if not hasattr(settings, "friction_anchor"):
+        return None
+    erp = settings.friction_erp
+    return {"friction_anchor": bool(settings.friction_anchor), "friction_erp": None if erp is None else float(erp)}
 
 
 def _progress_bar(enabled: bool, total: int) -> Any:

@@ -8,6 +8,7 @@ duration_s: 4.0
 seed: 0
 gait: {type: stand}          # or {type: walk, n_steps: 8, step_length_m: 0.1, step_duration_s: 0.8, ...}
 ground: {friction: 1.0}      # Coulomb friction of the feet on the floor (default 1.0)
+sim: {friction_anchor: false, friction_erp: 0.005}   # PyBullet friction anchors (engine pybullet only)
 pushes:
   - {start_s: 1.0, duration_s: 0.1, force_n: [0, 110, 0], profile: rectangle}   # link: torso_2_link
   - {start_s: 1.0, axis: y, energy_gamma: 0.9, profile: worst_case}
@@ -117,6 +118,24 @@ class Ground(BaseModel):
     model_config = _CONFIG
 
     friction: float = Field(default=1.0, gt=0.0, le=5.0)
+
+
+class Sim(BaseModel):
+    """``{friction_anchor: true, friction_erp: 0.005}``: PyBullet contact settings (engine
+    pybullet, robot talos). ``friction_anchor``: PyBullet ``frictionAnchor`` on the feet (off by
+    default; stops the standing creep, docs/contact.md "Standing slip"); ``friction_erp``: the
+    fraction of an anchored point's tangential drift corrected per step, in (0, 1] (default: the
+    backend's, 0.005; it acts only with the anchor)."""
+
+    model_config = _CONFIG
+
+    friction_anchor: bool = False
+    friction_erp: Optional[float] = Field(default=None, gt=0.0, le=1.0)
+
+    @field_validator("friction_erp", mode="before")
+    @classmethod
+    def _number(cls, value: Any) -> Any:
+        return float(value) if isinstance(value, int) and not isinstance(value, bool) else value
 
 
 class PushSpec(BaseModel):
@@ -309,6 +328,7 @@ class Scenario(BaseModel):
     payload: Payload = Field(default_factory=Payload)
     engine: Literal["pybullet", "mujoco"] = DEFAULT_ENGINE
     ground: Ground = Field(default_factory=Ground)
+    sim: Sim = Field(default_factory=Sim)
 
     @field_validator("controller_options", mode="before")
     @classmethod
@@ -339,6 +359,13 @@ class Scenario(BaseModel):
             from ..control.registry import check_controller_options
 
             check_controller_options(self.controller, self.controller_options)
+        if self.sim != Sim():
+            if self.robot == "paper":
+                raise ValueError("sim: robot paper is the LIPM alone (no physics); sim applies to robot talos")
+            if self.engine != "pybullet":
+                key = "friction_anchor" if self.sim.friction_anchor else "friction_erp"
+                raise ValueError(f"sim.{key}: is PyBullet's (friction anchors); engine {self.engine} has "
+                                 f"none (use engine pybullet or remove sim)")
         return self
 
 
@@ -444,6 +471,8 @@ def scenario_to_dict(scenario: Scenario) -> dict[str, Any]:
         data.pop("engine")
     if scenario.ground == Ground():
         data.pop("ground", None)  # likewise (issue 10)
+    if scenario.sim == Sim():
+        data.pop("sim", None)  # likewise (PyBullet friction anchors)
     return data
 
 
