@@ -21,7 +21,7 @@ poses into sole targets. Pure numpy: no simulator import.
 
 from __future__ import annotations
 
-from dataclasses import dataclass, field, fields
+from dataclasses import dataclass, field
 from typing import Any
 
 import numpy as np
@@ -30,6 +30,8 @@ from .cop_admittance import CopAdmittance, CopAdmittanceConfig
 from .foot_admittance import FootAdmittance, FootAdmittanceConfig
 from .force_difference import ForceDifferenceConfig, ForceDifferenceControl
 from .interface import MeasuredState
+from .options import pop_config
+from .reference_cache import ReferenceCache
 from .stance_anchor import StanceAnchor, StanceAnchorConfig
 from .wrench_distribution import (Distribution, FootRectangle, WrenchDistributionConfig, distribute,
                                   share_limits, unloading_polygon)
@@ -43,11 +45,6 @@ PART_CONFIGS = (StanceAnchorConfig, ZmpFilterConfig, FootAdmittanceConfig, Force
 
 GRAVITY_MPS2 = 9.81
 """The g of the parts' weight m g (the controller's model, not the simulator's)."""
-
-
-def _pop_config(cls: type, options: dict[str, Any]) -> Any:
-    """``cls`` built from the options that are its fields (removed from ``options``)."""
-    return cls(**{f.name: options.pop(f.name) for f in fields(cls) if f.name in options})
 
 
 @dataclass(frozen=True)
@@ -66,7 +63,7 @@ class ContactStageConfig:
         """The config from the options that are fields of a part (removed from ``options``);
         each part validates its own fields (one-line ``controller_options.KEY`` errors), in the
         order of :data:`PART_CONFIGS`."""
-        return cls(*(_pop_config(part, options) for part in PART_CONFIGS))
+        return cls(*(pop_config(part, options) for part in PART_CONFIGS))
 
 
 class ContactStage:
@@ -92,8 +89,7 @@ class ContactStage:
         self._rotate_soles = config.cop_admittance.cop_admittance_rad_per_m_s != 0.0
         self._cop_off = not self._rotate_soles
         self._force_difference_off = config.force_difference.force_difference_gain_mps_per_n == 0.0
-        self._cache_ref: Any = None
-        self._cache: dict = {}
+        self._cache = ReferenceCache()
         self._liftoff_ref: Any = None
         self._liftoff: dict[str, np.ndarray] = {}
 
@@ -161,17 +157,10 @@ class ContactStage:
         return soles
 
     # ------------------------------------------------------------------ helpers
-    def _ref_cache(self, ref: Any) -> dict:
-        """Values derived from the reference ``ref`` (dropped when the reference changes: a
-        capture step or a settle replaces it; bounded, a walk visits many sole positions)."""
-        if self._cache_ref is not ref or len(self._cache) > 512:
-            self._cache_ref, self._cache = ref, {}
-        return self._cache
-
     def _sole_centre(self, ref: Any, side: str, k: int) -> np.ndarray:
         """Centre of the ``side`` sole's corners in the world at sample ``k`` of the plan."""
         key = (side, ref.sole_position_m[side][min(k, ref.n - 1)].tobytes())
-        cache = self._ref_cache(ref)
+        cache = self._cache.of(ref)
         centre = cache.get(key)
         if centre is None:
             T = ref.sole_pose(side, k)

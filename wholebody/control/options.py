@@ -3,12 +3,14 @@
 Each part (:mod:`.foot_admittance`, :mod:`.force_difference`, :mod:`.cop_admittance`,
 :mod:`.wrench_distribution`, :mod:`.stance_anchor`) keeps its options in a frozen dataclass and
 checks them in ``__post_init__`` with these helpers, so that every bad value gets the same
-one-line error naming ``controller_options.KEY``.
+one-line error naming ``controller_options.KEY``; :func:`pop_config` builds such a dataclass
+from the options that are its fields.
 """
 
 from __future__ import annotations
 
 import math
+from dataclasses import fields
 from typing import Any, Iterable
 
 from ..exceptions import ParameterError
@@ -27,3 +29,8 @@ def check_flags(config: Any, names: Iterable[str]) -> None:
     for name in names:
         if not isinstance(getattr(config, name), bool):
             raise ParameterError(f"controller_options.{name}", "must be true or false")
+
+
+def pop_config(cls: type, options: dict[str, Any]) -> Any:
+    """``cls`` built from the options that are its fields (removed from ``options``)."""
+    return cls(**{f.name: options.pop(f.name) for f in fields(cls) if f.name in options})

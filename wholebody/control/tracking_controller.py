@@ -36,7 +36,9 @@ from ..lipm import discretize
 from .delay_schedule import delay_gains
 from .inner_loop import InnerLoopGains, ZmpInnerLoop
 from .interface import BodyTargets, ControllerContext, MeasuredState
-from .contact_stage import PART_CONFIGS, ContactStage, ContactStageConfig, _pop_config
+from .contact_stage import PART_CONFIGS, ContactStage, ContactStageConfig
+from .options import pop_config
+from .reference_cache import ReferenceCache
 from .com_bias import ComBiasConfig, ComBiasEstimator
 from .robust import design_gains
 
@@ -126,6 +128,13 @@ def check_option_types(name: str, options: dict[str, Any]) -> None:
             raise ParameterError(f"controller_options.{key}", f"must be {_TYPE_WORDS[kind]}, got {value!r}")
 
 
+def _contact_part(name: str, doc: str | None = None) -> property:
+    """A read-only attribute of the controller forwarding to its contact stage's ``name`` (None
+    before :meth:`TrackingController.reset` builds the stage)."""
+    return property(lambda self: None if self.contact is None else getattr(self.contact, name),
+                    doc=doc or f"The contact stage's ``{name}`` (None before reset).")
+
+
 class TrackingController:
     """Controller (6) with gain ``name`` on the full body (see module docstring).
 
@@ -153,8 +162,8 @@ class TrackingController:
         if not self._schedule_gain_scale >= 0.0:
             raise ParameterError("controller_options.schedule_gain_scale", "must be >= 0")
         self._explicit = frozenset(options)
-        self._step = _pop_config(CaptureStepOptions, options)
-        self._com_bias_config = _pop_config(ComBiasConfig, options)
+        self._step = pop_config(CaptureStepOptions, options)
+        self._com_bias_config = pop_config(ComBiasConfig, options)
         self.capture_steps: list = []
         self.contact_config = ContactStageConfig.pop_from(options)
         self.contact: ContactStage | None = None
@@ -180,7 +189,7 @@ class TrackingController:
             state = replace(state, com_in_world_m=self.com_bias.corrected(state.com_in_world_m))
             context = replace(context, com_init_in_world_m=self.com_bias.corrected(context.com_init_in_world_m))
         self._reference = build_reference(context, state)
-        self._cache_ref, self._cache = None, {}
+        self._cache = ReferenceCache()
         if self._polygon_mode is None:
             self._polygon_mode = "planned"
         delay_samples = int(round(float(context.sensing_delay_s) / self.dt_s))
@@ -249,33 +258,12 @@ class TrackingController:
         return self._targets(k, com_target, out.zmp_cmd_in_world_m)
 
     # the contact parts, as attributes of the controller (tests and scripts read them)
-    @property
-    def stance_anchor(self) -> Any:
-        return None if self.contact is None else self.contact.stance_anchor
-
-    @property
-    def foot_admittance(self) -> Any:
-        return None if self.contact is None else self.contact.foot_admittance
-
-    @property
-    def force_difference(self) -> Any:
-        return None if self.contact is None else self.contact.force_difference
-
-    @property
-    def cop_admittance(self) -> Any:
-        return None if self.contact is None else self.contact.cop_admittance
-
-    @property
-    def last_distribution(self) -> Any:
-        """The last step's wrench distribution (None with ``wrench_distribution`` off)."""
-        return None if self.contact is None else self.contact.last_distribution
-
-    def _ref_cache(self, ref: Any) -> dict:
-        """Values derived from the reference ``ref`` (dropped when the reference changes: a
-        capture step or a settle replaces it; bounded, a walk visits many sole positions)."""
-        if self._cache_ref is not ref or len(self._cache) > 512:
-            self._cache_ref, self._cache = ref, {}
-        return self._cache
+    stance_anchor = _contact_part("stance_anchor")
+    foot_admittance = _contact_part("foot_admittance")
+    force_difference = _contact_part("force_difference")
+    cop_admittance = _contact_part("cop_admittance")
+    last_distribution = _contact_part("last_distribution",
+                                      "The last step's wrench distribution (None with ``wrench_distribution`` off).")
 
     def _planned_support(self, ref: Any, k: int) -> np.ndarray:
         """``ref.support_polygon(k)``, the same array while the planned contacts and the
@@ -285,7 +273,7 @@ class TrackingController:
         for side in ("left", "right"):
             c = bool(ref.in_contact[side][kk])
             key += (c, ref.sole_position_m[side][kk].tobytes() if c else None)
-        cache = self._ref_cache(ref)
+        cache = self._cache.of(ref)
         polygon = cache.get(key)
         if polygon is None:
             polygon = cache[key] = ref.support_polygon(k)
