@@ -33,6 +33,7 @@ from ..disturbances import (DirectionalWorstCaseProfile, HalfSineProfile, Push, 
                             direction_gamma, horizontal_unit, lipm_equivalent_scale, sample_profile,
                             unit_shape_energy)
 from ..exceptions import ScenarioError
+from ..sensing.belief import true_com_target
 from ..params import RobotParams
 from ..sim.support import MAX_VERTICES, padded
 from .schema import PushSpec, Scenario, scenario_to_dict
@@ -371,7 +372,8 @@ class TalosRun:
                 from ..body.ik import WholeBodyIK
 
                 self.ik = WholeBodyIK(self.model, self.q_settled)
-            self.ik.set_targets(com_in_world_m=self._ik_com(targets.com_in_world_m),
+            self.ik.set_targets(com_in_world_m=true_com_target(targets.com_in_world_m,
+                                                                 self.scenario.model_error.com_offset_m),
                                 left_sole_in_world=targets.left_sole_in_world,
                                 right_sole_in_world=targets.right_sole_in_world,
                                 trunk_rotation_in_world=targets.trunk_rotation_in_world)
@@ -392,15 +394,6 @@ class TalosRun:
         # 4. controller
         self.targets = self.controller.step(self.sensing.step(m, _measured_state))
         return True
-
-    def _ik_com(self, com_in_world_m: np.ndarray) -> np.ndarray:
-        """The controller's CoM target for the IK, whose model is the true one: a controller with a
-        biased CoM model (``model_error.com_offset_m`` = b) that asks for its CoM at c puts the true
-        CoM at c - b (the bias is in its whole CoM model, IK included)."""
-        b = self.scenario.model_error.com_offset_m
-        if b[0] == 0.0 and b[1] == 0.0:
-            return com_in_world_m
-        return np.asarray(com_in_world_m, dtype=float) - np.array([b[0], b[1], 0.0])
 
     def result(self, wall_s: float) -> RunResult:
         # the packed channels are strided views: the result holds contiguous copies (same values)

@@ -9,11 +9,12 @@ model error) -> :mod:`.delay` (``delay_ms`` samples) -> the controller's
 physics engine; it reads q, v and the per-foot floor wrenches the runner already measures.
 """
 
-from .belief import believed_context, believed_params, biased_state
+from .belief import believed_context, believed_params, biased_state, true_com_target
 from .delay import DelayLine
 from .estimator import StateEstimator, EstimatorGains
 from .pipeline import SensingPipeline
 from .sensors import NOMINAL_NOISE, NoiseFigures, SensorReadings, SensorSuite, noise_figures
 
 __all__ = ["DelayLine", "EstimatorGains", "NOMINAL_NOISE", "NoiseFigures", "SensingPipeline", "SensorReadings",
-           "SensorSuite", "StateEstimator", "believed_context", "believed_params", "biased_state", "noise_figures"]
+           "SensorSuite", "StateEstimator", "believed_context", "believed_params", "biased_state", "noise_figures",
+           "true_com_target"]

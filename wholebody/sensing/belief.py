@@ -3,7 +3,9 @@
 The simulated robot is unchanged; the controller gets a LIPM with ``mass_scale`` x m and
 ``com_height_scale`` x h (:func:`believed_params`), and a CoM model biased by ``com_offset_m``:
 every CoM it is told (the initial one in its context and each measured one) is shifted by the
-offset (:func:`biased_state`), as a CoM computed from a mis-identified mass distribution would be.
+offset (:func:`biased_state`), as a CoM computed from a mis-identified mass distribution would be;
+the IK shares that model, so a CoM target c the controller sends puts the true CoM at c - offset
+(:func:`true_com_target`).
 """
 
 from __future__ import annotations
@@ -43,3 +45,11 @@ def biased_state(state: MeasuredState, com_offset_m: Any) -> MeasuredState:
     if com_offset_m[0] == 0.0 and com_offset_m[1] == 0.0:  # every step of a default run: no allocation
         return state
     return replace(state, com_in_world_m=np.asarray(state.com_in_world_m) + _offset3(com_offset_m))
+
+
+def true_com_target(com_in_world_m: np.ndarray, com_offset_m: Any) -> np.ndarray:
+    """Where a CoM target ``com_in_world_m`` of the controller puts the true CoM: the IK uses the
+    same biased CoM model, so c - offset (``com_in_world_m`` itself if the offset is zero)."""
+    if com_offset_m[0] == 0.0 and com_offset_m[1] == 0.0:
+        return com_in_world_m
+    return np.asarray(com_in_world_m, dtype=float) - _offset3(com_offset_m)
