@@ -13,7 +13,7 @@ from typing import TYPE_CHECKING
 import numpy as np
 
 from .support import signed_margin, support_polygon
-from .zmp import combine_cops, cop_from_wrench
+from .zmp import combine_cops, cop_from_wrench, foot_contact_wrench
 
 if TYPE_CHECKING:
     from ..body.model import RobotModel
@@ -94,23 +94,9 @@ class Sensors:
             rows = H.tolist()
             (r00, r01, r02, tx), (r10, r11, r12, ty), (r20, r21, r22, tz), _ = rows
             keys[s] = (tx, ty, tz, r01, r02, r10, r12, r20, r21)
-            # the CoP of :func:`cop_from_contact_points` and the total force in one pass (each
-            # sum in the order of the points, as before)
-            fz = sx = sy = fx_ = fy_ = fz_ = 0.0
-            for x, y, _z, fn, f in contacts[s]:
-                fz += fn
-                sx += fn * x
-                sy += fn * y
-                fx_ += f[0]
-                fy_ += f[1]
-                fz_ += f[2]
-            if fz <= 0.0:
-                fz, cx, cy = 0.0, math.nan, math.nan
-            else:
-                cx, cy = sx / fz, sy / fz
+            fz, cx, cy, forces[s] = foot_contact_wrench(contacts[s])
             fzs[s] = fz
             cops[s] = (cx, cy)
-            forces[s] = (fx_, fy_, fz_)
             in_contact = fz > CONTACT_FORCE_THRESHOLD_N
             contact[s] = in_contact
             tilt[s] = math.acos(r22 if r22 < 1.0 else 1.0)

@@ -32,17 +32,31 @@ def cop_from_contact_points(points: Sequence[tuple]) -> tuple[float, float, floa
 
     Returns ``(normal_force_n, cop_x_m, cop_y_m)``; the CoP is NaN without contact.
     """
-    fz = 0.0
-    sx = 0.0
-    sy = 0.0
+    fz, cx, cy, _ = foot_contact_wrench(points)
+    return fz, cx, cy
+
+
+def foot_contact_wrench(points: Sequence[tuple]) -> tuple[float, float, float, tuple[float, float, float]]:
+    """:func:`cop_from_contact_points` and the total contact force in one pass over the points
+    ``(x, y, z, normal_force_n[, force_on_foot_in_world_n (3-tuple)])`` (the backends'
+    ``foot_contacts``; points without a force vector add none).
+
+    Returns ``(normal_force_n, cop_x_m, cop_y_m, force_in_world_n)``; every sum in the order of the points.
+    """
+    fz = sx = sy = fx = fy = fzt = 0.0
     for pt in points:
         fn = pt[3]
         fz += fn
         sx += fn * pt[0]
         sy += fn * pt[1]
+        if len(pt) > 4:
+            f = pt[4]
+            fx += f[0]
+            fy += f[1]
+            fzt += f[2]
     if fz <= 0.0:
-        return 0.0, math.nan, math.nan
-    return fz, sx / fz, sy / fz
+        return 0.0, math.nan, math.nan, (fx, fy, fzt)
+    return fz, sx / fz, sy / fz, (fx, fy, fzt)
 
 
 def combine_cops(normal_forces_n: Sequence[float], cops_m: Sequence[tuple[float, float]]) -> tuple[float, float]:
