@@ -133,6 +133,19 @@ def table(knob: str, rows: list[dict], label: str | None = None) -> tuple[list[s
     return lines, curve
 
 
+def tracking(knob: str, rows: list[dict]) -> dict:
+    """Per knob value: the commanded-vs-measured ZMP RMS while the push acts [m], on x for the x
+    worst case and on y for the y worst case (None where absent)."""
+    out: dict = {}
+    for r in rows:
+        case = _case(r)
+        if r["status"] != "ok" or case == "stand":
+            continue
+        out.setdefault(_value(r, knob), [None, None])["xy".index(case[2])] = \
+            r.get(f"zmp.{case[2]}.commanded_vs_measured_rms_pushes_m")
+    return out
+
+
 def largest(curve: list, index: int, numeric: bool):
     """The largest |knob value| with every value of smaller magnitude passing (numeric knobs);
     criterion (a) for ``index`` 0, (b) for 1; None if the smallest value fails or not numeric."""
@@ -196,14 +209,20 @@ def _diff_cell(rels: dict[str, float | None]) -> str:
     return ", ".join(out) if out else "no"
 
 
-def side_by_side(knob: str, curves: dict[str, list]) -> list[str]:
+def side_by_side(knob: str, curves: dict[str, list], rms: dict[str, dict] | None = None) -> list[str]:
     """Both engines' peaks per knob value (PyBullet, MuJoCo), the relative difference of MuJoCo
-    from PyBullet marked ``**`` where it exceeds 10 %, and (a), (b) per engine."""
+    from PyBullet marked ``**`` where it exceeds 10 %, and (a), (b) per engine; with ``rms``
+    (engine -> :func:`tracking`) the worst cases' commanded-vs-measured ZMP RMS during the push."""
     pb = {v: rest for v, *rest in curves["pybullet"]}
     mj = {v: rest for v, *rest in curves["mujoco"]}
+    extra = " cmd-vs-meas RMS in the push x, PyBullet / MuJoCo [mm] | same, y |" if rms else ""
     lines = [f"| {KNOBS[knob][1]} | wc x PyBullet | wc x MuJoCo | wc y PyBullet | wc y MuJoCo | "
-             "(a) PyBullet / MuJoCo | (b) PyBullet / MuJoCo | engines differ > 10 % |",
-             "|---|---|---|---|---|---|---|---|"]
+             "(a) PyBullet / MuJoCo | (b) PyBullet / MuJoCo | engines differ > 10 % |" + extra,
+             "|---|---|---|---|---|---|---|---|" + ("---|---|" if rms else "")]
+
+    def mm(engine: str, v: Any, i: int) -> str:
+        x = (rms or {}).get(engine, {}).get(v, [None, None])[i]
+        return "-" if x is None else f"{x * 1e3:.2f}"
     yn = {True: "yes", False: "no", None: "-"}
     for v in sorted(set(pb) | set(mj), key=lambda x: (isinstance(x, str), x)):
         p, m = pb.get(v), mj.get(v)
@@ -213,7 +232,8 @@ def side_by_side(knob: str, curves: dict[str, list]) -> list[str]:
             cells += [_fmt(p[0][i] if p else None), _fmt(m[0][i] if m else None, rels[ax])]
         lines.append(f"| {v} | " + " | ".join(cells) +
                      f" | {yn[p[1] if p else None]} / {yn[m[1] if m else None]}"
-                     f" | {yn[p[2] if p else None]} / {yn[m[2] if m else None]} | {_diff_cell(rels)} |")
+                     f" | {yn[p[2] if p else None]} / {yn[m[2] if m else None]} | {_diff_cell(rels)} |" +
+                     ("".join(f" {mm('pybullet', v, i)} / {mm('mujoco', v, i)} |" for i in (0, 1)) if rms else ""))
     return lines
 
 
@@ -267,8 +287,9 @@ def margin_of(knob: str, curve: list) -> tuple[str, str]:
 def target_table(rows_by_target: dict[str, list[dict]]) -> list[str]:
     """The nominal-profile targets per engine over the seeds: per-seed values, min-max, met on
     every seed; MuJoCo's seed mean against PyBullet's, marked above 10 %."""
-    lines = ["| target | engine | seeds | per seed | min-max | min margin [mm] (min-max) | fell (any seed) | "
-             "met on every seed | MuJoCo vs PyBullet (seed means) |", "|---|---|---|---|---|---|---|---|---|"]
+    lines = ["| target | engine | seeds | per seed | min-max | peak / sigma x; y (min-max) | min margin [mm] (min-max) | "
+             "fell (any seed) | met on every seed | MuJoCo vs PyBullet (seed means) |",
+             "|---|---|---|---|---|---|---|---|---|---|"]
     for target, rows in rows_by_target.items():
         groups: dict = {}
         for r in rows:
@@ -297,14 +318,24 @@ def target_table(rows_by_target: dict[str, list[dict]]) -> list[str]:
                     met = [not r["fell"] for r in rs]
                     fmt = "{:.3f}"
                 means[engine] = sum(vals) / len(vals)
-                rel = _rel(means.get("mujoco"), means.get("pybullet")) if engine == "mujoco" else None
+                for ax in ([axis] if target == "rectangle" else ["x"] if target == "stand" else []):
+                    means[(engine, ax)] = sum(peak_ratio(r, ax) for r in rs) / len(rs)
+                compare = "-"
+                if engine == "mujoco" and "pybullet" in means:
+                    rel = _rel(means["mujoco"], means["pybullet"])
+                    compare = f"{_mark(rel)}{rel * 100:+.1f} %{_mark(rel)}"
+                    for key in [k for k in means if isinstance(k, tuple) and k[0] == "mujoco"]:
+                        rel_p = _rel(means[key], means.get(("pybullet", key[1])))
+                        if rel_p is not None:
+                            compare += f"; peak {key[1]} {_mark(rel_p)}{rel_p * 100:+.1f} %{_mark(rel_p)}"
                 margins = [r["min_support_margin_m"] * 1e3 for r in rs]
+                peaks = "; ".join(_span((min(p), max(p))) for p in ([peak_ratio(r, ax) for r in rs] for ax in "xy"))
                 lines.append(
                     f"| {TARGETS[target]}, {name} | {engine} | {', '.join(str(r['seed']) for r in rs)} | "
                     f"{', '.join(fmt.format(v) for v in vals)} | {fmt.format(min(vals))}-{fmt.format(max(vals))} | "
+                    f"{peaks} | "
                     f"{min(margins):.1f}-{max(margins):.1f} | {'yes' if any(r['fell'] for r in rs) else 'no'} | "
-                    f"{'yes' if all(met) else 'no'} | "
-                    f"{'-' if rel is None else f'{_mark(rel)}{rel * 100:+.1f} %{_mark(rel)}'} |")
+                    f"{'yes' if all(met) else 'no'} | {compare} |")
     return lines
 
 
@@ -343,7 +374,7 @@ def _plot_engines(knob: str, curves: dict[str, list], png_dir: Path) -> Path:
                 ax.plot(xs, [p[i] if p[i] is not None else float("nan") for _, p, *_ in curve], style,
                         color=colors[name], label=f"{engine}, 0.9 gamma worst case {name}")
     ax.axhline(1.0, color="k", lw=0.8, ls=":")
-    ax.set_xlabel(KNOBS[knob][1])
+    ax.set_xlabel(KNOBS["noise" if knob == "noise_seeds" else knob][1])
     ax.set_ylabel("peak ZMP error / sigma")
     ax.legend(fontsize=7)
     fig.tight_layout()
@@ -392,6 +423,7 @@ def main() -> None:
     summary: list[tuple[str, str, tuple[str, str]]] = []
     for knob in KNOBS:
         curves: dict[str, list] = {}
+        rms: dict[str, dict] = {}
         for engine, suffix in ENGINES:
             d = root / f"realism_{knob}{suffix}"
             if not (d / "results.parquet").exists():
@@ -401,6 +433,7 @@ def main() -> None:
             label = KNOBS[knob][1] + (", MuJoCo" if suffix else "")
             lines, curve = table(knob, rows, label)
             curves[engine] = curve
+            rms[engine] = tracking(knob, rows)
             print(f"\n### {knob}{suffix}\n\n{store_provenance(rows)}\n")
             print("\n".join(lines))
             numeric = all(isinstance(v, (int, float)) for v, *_ in curve)
@@ -417,7 +450,7 @@ def main() -> None:
                 _plot_one(knob, f"realism_{knob}{suffix}", curve, Path(a.png))
         if len(curves) == 2:
             print(f"\n### {knob}: PyBullet and MuJoCo\n")
-            print("\n".join(seed_side_by_side(curves) if knob == "noise_seeds" else side_by_side(knob, curves)))
+            print("\n".join(seed_side_by_side(curves) if knob == "noise_seeds" else side_by_side(knob, curves, rms)))
             if a.png and (knob == "noise_seeds" or all(isinstance(v, (int, float)) for v, *_ in curves["pybullet"])):
                 _plot_engines(knob, curves, Path(a.png))
     if summary:

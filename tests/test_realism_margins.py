@@ -127,9 +127,9 @@ def test_targets_table(rm):
                              **_flat(_summary(engine, 0.58, 0.01, seed=s, rms_m=rms[s]))))
     lines = rm.target_table({"rectangle": rows})
     pb_line, mj_line = lines[2], lines[3]
-    assert "| pybullet | 0, 1, 2 | 3.90, 4.10, 4.00 | 3.90-4.10 |" in pb_line and pb_line.endswith("| no | no | - |")
+    assert "| pybullet | 0, 1, 2 | 3.90, 4.10, 4.00 | 3.90-4.10 | 0.580-0.580; 0.010-0.010 |" in pb_line and pb_line.endswith("| no | no | - |")
     # MuJoCo: seed 1 is over 3 mm (not met on every seed); mean 3.0 vs 4.0 mm: -25 % marked
-    assert "| mujoco | 0, 1, 2 | 2.90, 3.10, 3.00 |" in mj_line and mj_line.endswith("| no | no | **-25.0 %** |")
+    assert "| mujoco | 0, 1, 2 | 2.90, 3.10, 3.00 |" in mj_line and mj_line.endswith("| no | no | **-25.0 %**; peak x +0.0 % |")
 
 
 def test_main_on_stores_both_engines(rm, tmp_path, monkeypatch):
