@@ -41,6 +41,7 @@ from .options import pop_config
 from .reference_cache import ReferenceCache
 from .com_bias import ComBiasConfig, ComBiasEstimator
 from .robust import design_gains
+from .walk_feedforward import WalkFeedforward, WalkFeedforwardConfig
 
 @dataclass(frozen=True)
 class CaptureStepOptions:
@@ -79,7 +80,8 @@ OPTION_NAMES = ("observer_cutoff_hz", "k_z_per_s", "k_zmp", "capture_margin_m", 
                 "guard_trigger", "guard_margin_m", "guard_return_rate_per_s", "guard_hold_s", "guard_force_n",
                 "actuator_lead_s", "align_zmp_error", "delay_schedule", "design_delay_ms",
                 "schedule_gain_scale", "polygon") + STEP_OPTION_NAMES
-OPTION_NAMES = OPTION_NAMES + tuple(f.name for cls in PART_CONFIGS + (ComBiasConfig,) for f in fields(cls))
+OPTION_NAMES = OPTION_NAMES + tuple(f.name for cls in PART_CONFIGS + (ComBiasConfig, WalkFeedforwardConfig)
+                                    for f in fields(cls))
 
 
 def _type_name(annotation: Any) -> str:
@@ -87,7 +89,8 @@ def _type_name(annotation: Any) -> str:
     return annotation if isinstance(annotation, str) else getattr(annotation, "__name__", str(annotation))
 
 
-_OPTION_TYPES = {f.name: _type_name(f.type) for cls in (InnerLoopGains, CaptureStepOptions, ComBiasConfig) + PART_CONFIGS
+_OPTION_TYPES = {f.name: _type_name(f.type) for cls in (InnerLoopGains, CaptureStepOptions, ComBiasConfig,
+                                                      WalkFeedforwardConfig) + PART_CONFIGS
                  for f in fields(cls)}
 _OPTION_TYPES["polygon"] = "str"
 _OPTION_TYPES["delay_schedule"] = "bool"
@@ -143,7 +146,8 @@ class TrackingController:
     contact stage's six part configs (:data:`~wholebody.control.contact_stage.PART_CONFIGS`:
     stance anchor, ZMP low-pass, foot admittance, force difference, wrench distribution, CoP
     admittance), the delay schedule's ``delay_schedule``, ``design_delay_ms``,
-    ``schedule_gain_scale``, and ``polygon``: ``"planned"``
+    ``schedule_gain_scale``, the walking-with-delay part's
+    (:class:`~wholebody.control.walk_feedforward.WalkFeedforwardConfig`), and ``polygon``: ``"planned"``
     (default: clamp u into the gait's support region, the feet flat where the plan puts them)
     or ``"measured"`` (the measured contact polygon; the plan when that one is degenerate).
     """
@@ -164,6 +168,7 @@ class TrackingController:
         self._explicit = frozenset(options)
         self._step = pop_config(CaptureStepOptions, options)
         self._com_bias_config = pop_config(ComBiasConfig, options)
+        self._walk_config = pop_config(WalkFeedforwardConfig, options)
         self.capture_steps: list = []
         self.contact_config = ContactStageConfig.pop_from(options)
         self.contact: ContactStage | None = None
@@ -206,6 +211,8 @@ class TrackingController:
             if "actuator_lead_s" not in self._explicit:
                 self._inner.actuator_lead_s = g.actuator_lead_s
         self._inner.reset(state.com_in_world_m, state.com_vel_in_world_mps)
+        # walking with delay (:mod:`.walk_feedforward`): plan lead, double-support gain
+        self.walk_feedforward = WalkFeedforward(self._walk_config, delay_samples, self._reference.is_walking, self.dt_s)
         self._inner.reference_com_m = self._reference.com_m[0].copy()
         config = self.contact_config
         if self.delay_gains is not None and "internal_force_admittance_mps_per_n" not in self._explicit:
@@ -247,12 +254,18 @@ class TrackingController:
         polygon = contact.support_polygon(k, ref, polygon)
         inner.reference_com_m = ref.com_m[k]
         zmp = contact.filter_zmp(state.zmp_in_world_m)
+        walk = self.walk_feedforward
+        if walk.active:
+            walk.set_gains(inner, ref, k)
         try:
             out = inner.step(u_des, zmp, c, cd, polygon)
         except ParameterError:  # measured polygon degenerate (a foot tipping on an edge): use the plan
             out = inner.step(u_des, zmp, c, cd, planned)
         self.last = out
         com_target = self.com_bias.commanded(out.com_cmd_in_world_m)
+        lead = walk.com_lead(ref, k) if walk.active else None
+        if lead is not None:
+            com_target = com_target + lead
         inner.shift_frame(self.com_bias.update(out.force_hat_in_world_n, cd))
         contact.update(k, ref, state, out)
         return self._targets(k, com_target, out.zmp_cmd_in_world_m)
