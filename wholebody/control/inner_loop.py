@@ -40,6 +40,7 @@ import numpy as np
 
 from ..exceptions import ParameterError
 from ..gait import support_region as polygon
+from .zmp_force_observer import ZmpForceObserver
 
 
 GUARDS = ("none", "stiffen", "freeze", "return")
@@ -61,6 +62,10 @@ class InnerLoopGains:
             polygon [m]; ``None`` keeps ``support_margin_m`` always.
         guard, guard_trigger, guard_margin_m, guard_return_rate_per_s, guard_hold_s: the
             optional capture guards (off by default, see docs/closed_loop.md "Falls").
+        force_lead_x_s2, force_lead_y_s2: tau_f^2 of the push-force lead per axis [s^2]
+            (:mod:`.zmp_force_observer`; 0 = off, the default): the CoM target gets
+            + (tau_f^2 / m) f with f the ZMP-based push estimate.
+        force_lead_crossover_hz: crossover of that estimate's complementary filter [Hz].
     """
 
     observer_cutoff_hz: float = 40.0
@@ -76,6 +81,9 @@ class InnerLoopGains:
     guard_force_n: float = 250.0
     actuator_lead_s: float = 0.0
     align_zmp_error: bool = True
+    force_lead_x_s2: float = 0.0
+    force_lead_y_s2: float = 0.0
+    force_lead_crossover_hz: float = 3.0
 
     def __post_init__(self) -> None:
         for name in ("observer_cutoff_hz", "support_margin_m", "guard_force_n"):
@@ -87,7 +95,7 @@ class InnerLoopGains:
                                                   f"got {self.guard_trigger!r}")
         if self.guard not in GUARDS:
             raise ParameterError("guard", f"must be one of {', '.join(GUARDS)}, got {self.guard!r}")
-        for name in ("k_z_per_s", "k_zmp", "actuator_lead_s"):
+        for name in ("k_z_per_s", "k_zmp", "actuator_lead_s", "force_lead_x_s2", "force_lead_y_s2"):
             v = getattr(self, name)
             if not math.isfinite(v) or v < 0:
                 raise ParameterError(name, f"must be finite and >= 0, got {v!r}")
@@ -148,6 +156,10 @@ class ZmpInnerLoop:
         # the known sensing delay: the measured ZMP is compared with the u commanded as long ago
         self.delay_samples = int(delay_samples)
         self._u_sent: list[np.ndarray] = []
+        # the push-force lead (:mod:`.zmp_force_observer`), off unless a tau_f^2 is set
+        self.force_lead_s2 = np.array((gains.force_lead_x_s2, gains.force_lead_y_s2), dtype=float)
+        self.force_observer = (ZmpForceObserver(self.delay_samples, gains.force_lead_crossover_hz, self.dt_s)
+                               if self.force_lead_s2.any() else None)
 
     def reset(self, com_in_world_m: np.ndarray, com_vel_in_world_mps: np.ndarray) -> None:
         """Start from the measured CoM state, zero force estimate."""
@@ -157,6 +169,8 @@ class ZmpInnerLoop:
         self._cd_prev = None
         self._guard_until_s = -math.inf
         self._time_s = 0.0
+        if self.force_observer is not None:
+            self.force_observer.reset()
 
     def shift_frame(self, delta_m: np.ndarray | None) -> None:
         """The controller's CoM frame moved by ``delta_m`` (x, y) [m] (a new CoM bias estimate,
@@ -250,6 +264,7 @@ class ZmpInnerLoop:
             u, _ = polygon.clamp(u_des, self.hull(support_polygon_m, self.gains.capture_margin_m))
         f_hat = self.observe(zmp_meas_m, com_meas_m, com_vel_meas_mps)
         p = np.asarray(zmp_meas_m, dtype=float)[:2]
+        f_push = None if self.force_observer is None else self.force_observer.update(p, f_hat)
         self._time_s += self.dt_s
         # capture guard: once xi leaves the support polygon shrunk by guard_margin_m, yielding
         # (spending capture margin) stops for guard_hold_s
@@ -301,6 +316,10 @@ class ZmpInnerLoop:
         com_target = self.c_cmd.copy()
         if self.actuator_lead_s > 0.0:
             com_target = com_target + self.actuator_lead_s * self.cd_cmd
+        if f_push is not None:
+            if yield_to_force and not guard:
+                com_target = com_target + (self.force_lead_s2 / self.mass_kg) * f_push
+            self.force_observer.record(com_target)
         return InnerLoopOutput(
             com_cmd_in_world_m=com_target,
             com_vel_cmd_in_world_mps=self.cd_cmd.copy(),

@@ -77,7 +77,8 @@ class CaptureStepOptions:
 STEP_OPTION_NAMES = tuple(f.name for f in fields(CaptureStepOptions))
 OPTION_NAMES = ("observer_cutoff_hz", "k_z_per_s", "k_zmp", "capture_margin_m", "support_margin_m", "guard",
                 "guard_trigger", "guard_margin_m", "guard_return_rate_per_s", "guard_hold_s", "guard_force_n",
-                "actuator_lead_s", "align_zmp_error", "delay_schedule", "design_delay_ms",
+                "actuator_lead_s", "align_zmp_error", "force_lead_x_s2", "force_lead_y_s2",
+                "force_lead_crossover_hz", "delay_schedule", "design_delay_ms",
                 "schedule_gain_scale", "polygon") + STEP_OPTION_NAMES
 OPTION_NAMES = OPTION_NAMES + tuple(f.name for cls in PART_CONFIGS + (ComBiasConfig,) for f in fields(cls))
 

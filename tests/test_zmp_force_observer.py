@@ -1,0 +1,90 @@
+"""The ZMP-based push-force observer and its CoM-target lead (issue 12, docs/realism.md)."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from wholebody.control.inner_loop import InnerLoopGains, ZmpInnerLoop
+from wholebody.control.zmp_force_observer import ZmpForceModel, ZmpForceObserver
+from wholebody.exceptions import ParameterError
+
+
+def _plant(model: ZmpForceModel, com_target_m: np.ndarray, force_n: np.ndarray) -> np.ndarray:
+    """The ZMP the observer's model predicts, written out independently: the step responses
+    P0 rho^n (commanded CoM) and g0 + g1 n (force) convolved with the input steps, per axis."""
+    n = len(force_n)
+    p = np.zeros((n, 2))
+    lags = np.arange(n)
+    for i in range(2):
+        own = model.own_gain_m_per_m[i] * model.own_decay_per_sample[i] ** lags
+        push = model.force_jump_m_per_n[i] + model.force_slope_m_per_n[i] * lags
+        d_ct = np.diff(com_target_m[:, i], prepend=com_target_m[0, i])
+        d_f = np.diff(force_n[:, i], prepend=0.0)
+        p[:, i] = np.convolve(d_ct, own)[:n] + np.convolve(d_f, push)[:n]
+    return p
+
+
+@pytest.mark.parametrize("delay", [0, 3])
+def test_observer_recovers_a_push_step_from_the_zmp_despite_its_own_commands(delay):
+    model = ZmpForceModel()
+    n, k0 = 200, 80
+    rng = np.random.default_rng(4)
+    com_target = np.cumsum(rng.normal(0.0, 2e-6, (n, 2)), axis=0)  # our own CoM moves (um)
+    com_target[1] = com_target[0]  # the first target the observer records is its reference
+    force = np.zeros((n, 2))
+    force[k0:] = (100.0, -60.0)
+    p = _plant(model, com_target, force)
+    obs = ZmpForceObserver(delay, crossover_hz=3.0, dt_s=1e-3, model=model)
+    out = np.zeros((n, 2))
+    for k in range(n):
+        j = k - delay  # the delayed measurement; the momentum observer is told the true force
+        out[k] = obs.update(p[j] if j >= 0 else p[0], force[j] if j >= 0 else np.zeros(2))
+        obs.record(com_target[k + 1] if k + 1 < n else com_target[k])
+    # the own commands (+-2 um steps are +-0.6 mm of ZMP) are removed exactly: no force before the push
+    np.testing.assert_allclose(out[:k0 + delay], 0.0, atol=1e-6)
+    # the step is known in the first sample its measurement arrives, and held
+    np.testing.assert_allclose(out[k0 + delay:], np.broadcast_to(force[k0], (n - k0 - delay, 2)), rtol=1e-6)
+
+
+def test_observer_model_error_leaves_only_a_slow_drift_that_the_momentum_estimate_corrects():
+    truth = ZmpForceModel()
+    wrong = ZmpForceModel(force_jump_m_per_n=(0.8 * 41.2e-6, 0.8 * 30.9e-6))  # 20 % off
+    n, k0 = 1500, 100
+    force = np.zeros((n, 2))
+    force[k0:] = 50.0
+    p = _plant(truth, np.zeros((n, 2)), force)
+    obs = ZmpForceObserver(0, crossover_hz=3.0, dt_s=1e-3, model=wrong)
+    out = np.array([obs.update(p[k], force[k]) for k in range(n)])
+    assert out[k0, 0] == pytest.approx(50.0 / 0.8, rel=0.01)  # the onset: off by the model error
+    assert out[-1, 0] == pytest.approx(50.0, rel=0.02)  # the crossover (53 ms) pulls it to the momentum estimate
+
+
+def test_the_lead_is_off_by_default_and_validated():
+    loop = ZmpInnerLoop(InnerLoopGains(), 90.0, 3.34, 1e-3, 3)
+    assert loop.force_observer is None
+    with pytest.raises(ParameterError, match="force_lead_x_s2"):
+        InnerLoopGains(force_lead_x_s2=-1e-5)
+    with pytest.raises(ParameterError, match="force_lead_crossover_hz"):
+        ZmpInnerLoop(InnerLoopGains(force_lead_y_s2=3e-5, force_lead_crossover_hz=0.0), 90.0, 3.34, 1e-3, 3)
+
+
+@pytest.mark.physics
+def test_the_force_lead_shortens_the_rectangle_error_under_3ms_of_delay():
+    # oracle sensing, 3 ms, 100 N x rectangle at the CoM: 3.43 mm RMS cmd-vs-measured during the
+    # push with the delay schedule alone, 2.32 mm with the lead (docs/realism.md); 0.45 s runs
+    from wholebody.scenario.runner import run_scenario
+    from wholebody.scenario.schema import validate_scenario
+
+    def rms(options):
+        sc = validate_scenario({
+            "robot": "talos", "controller": "robust", "duration_s": 0.45, "sensing": {"delay_ms": 3},
+            "pushes": [{"start_s": 0.3, "duration_s": 0.1, "force_n": [100, 0, 0], "profile": "rectangle"}],
+            "controller_options": options})
+        r = run_scenario(sc)
+        assert not r.fell
+        return r.summary["zmp"]["x"]["commanded_vs_measured_rms_pushes_m"]
+
+    base, lead = rms({}), rms({"force_lead_x_s2": 3.5e-5})
+    assert base == pytest.approx(3.43e-3, abs=0.2e-3)
+    assert lead < 2.6e-3 and lead < 0.8 * base
