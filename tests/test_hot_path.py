@@ -13,6 +13,7 @@ import numpy as np
 import pytest
 
 from wholebody.gait.support_region import _signed_margin, signed_margin
+from wholebody.sim.zmp import foot_contact_wrench
 
 
 def _contacts_reference(b):
@@ -87,6 +88,8 @@ def test_mujoco_contacts_wrench_and_push_equal_the_array_code(foot_inertia):
         b.step()
         if k % 10 == 0:
             assert b.foot_contacts() == _contacts_reference(b)
+            # the one-pass per-foot sums equal foot_contact_wrench over the point lists (==)
+            assert b.foot_contact_wrenches() == {s: foot_contact_wrench(p) for s, p in b.foot_contacts().items()}
             for side in ("left", "right"):
                 # the wrench's 3x3 products are summed on floats (numpy's BLAS may fuse them): the
                 # same wrench to the last bits; the F/T ZMP is recorded, not fed back
@@ -156,3 +159,81 @@ def test_foot_admittance_on_floats_equals_the_2_vector_code():
         for side in off:
             assert np.array_equal(adm.offset_m(side), off[side])
     assert 0.0 < np.hypot(*off["left"]) <= 0.002
+
+
+def test_foot_contact_wrenches_without_contact_are_nan_like_foot_contact_wrench():
+    pytest.importorskip("mujoco")
+    from wholebody.body.model import load_robot_model
+    from wholebody.sim.engines import default_settings
+    from wholebody.sim.mujoco_backend import MuJoCoBackend
+
+    model = load_robot_model("talos")
+    q = model.half_sitting.copy()
+    q[2] += 0.5  # in the air: no contact
+    b = MuJoCoBackend(model, q, default_settings("mujoco", 1e-3))
+    b.step()
+    got = b.foot_contact_wrenches()
+    assert b.foot_contacts() == {"left": [], "right": []}
+    for side in ("left", "right"):
+        ref = foot_contact_wrench([])
+        assert got[side][0] == ref[0] == 0.0 and got[side][3] == ref[3]
+        assert math.isnan(got[side][1]) and math.isnan(got[side][2])
+
+
+def test_zmp_command_of_errors_equals_the_array_code():
+    from wholebody.control.tracking import TrackingLaw
+
+    rng = np.random.default_rng(6)
+    for _ in range(50):
+        law = TrackingLaw(tuple(rng.uniform(-5.0, 5.0, 2)), tuple(rng.uniform(-5.0, 5.0, 2)))
+        for _ in range(40):
+            mu, phi, x_hat = rng.normal(0.0, 0.1, 2), rng.normal(0.0, 0.1, (2, 2)), rng.normal(0.0, 0.1, (2, 2))
+            (c0, cd0), (c1, cd1) = x_hat.tolist()
+            (r0, rd0), (r1, rd1) = phi.tolist()
+            fast = law.zmp_command_of_errors(float(mu[0]), float(mu[1]), (r0 - c0, rd0 - cd0), (r1 - c1, rd1 - cd1))
+            assert np.array_equal(fast, law.zmp_command(mu, phi, x_hat))
+
+
+def _walking_reference(duration_s=3.0):
+    from wholebody.body.model import load_robot_model
+    from wholebody.control.interface import ControllerContext
+    from wholebody.gait.walking import walking_reference
+    from wholebody.lipm import discretize
+
+    model = load_robot_model("talos")
+    q0 = model.half_sitting
+    ctx = ControllerContext(
+        params=model.robot_params(), dt_s=1e-3, duration_s=duration_s, joint_names=model.joint_names, q_init=q0,
+        com_init_in_world_m=model.com(q0), left_sole_init_in_world=model.sole_pose(q0, "left"),
+        right_sole_init_in_world=model.sole_pose(q0, "right"),
+        trunk_rotation_init_in_world=model.frame_pose(q0, model.trunk_frame)[:3, :3],
+        foot_corners_in_sole_m={s: f.corners_in_sole_m for s, f in model.feet.items()})
+    return walking_reference(ctx, discretize(ctx.params), n_steps=3)
+
+
+def test_sole_pose_shifted_equals_sole_pose_plus_offsets():
+    ref = _walking_reference()
+    rng = np.random.default_rng(7)
+    for k in list(range(0, ref.n, 97)) + [ref.n + 5]:
+        for side in ("left", "right"):
+            dx, dy, dz = rng.normal(0.0, 0.003, 3).tolist()
+            T = ref.sole_pose(side, k)
+            T[:2, 3] += np.array([dx, dy])
+            T[2, 3] += dz
+            assert np.array_equal(ref.sole_pose_shifted(side, k, dx, dy, dz), T)
+
+
+def test_planned_support_changes_mark_every_change_of_the_polygon_key():
+    from wholebody.control.tracking_controller import planned_support_changes
+
+    ref = _walking_reference()
+    changes = planned_support_changes(ref)
+
+    def key(kk):
+        return tuple((bool(ref.in_contact[s][kk]), ref.sole_position_m[s][kk].tobytes() if ref.in_contact[s][kk]
+                      else None) for s in ("left", "right"))
+
+    expected = [True] + [key(kk) != key(kk - 1) for kk in range(1, ref.n)]
+    assert changes.tolist() == expected
+    assert 4 <= int(changes.sum()) < ref.n // 10  # the walk's contact phases (and each swing sample)
+

@@ -89,6 +89,7 @@ class ContactStage:
         self._rotate_soles = config.cop_admittance.cop_admittance_rad_per_m_s != 0.0
         self._cop_off = not self._rotate_soles
         self._force_difference_off = config.force_difference.force_difference_gain_mps_per_n == 0.0
+        self._plan_soles = not config.stance_anchor.stance_anchor and not self._rotate_soles
         self._cache = ReferenceCache()
         self._liftoff_ref: Any = None
         self._liftoff: dict[str, np.ndarray] = {}
@@ -146,6 +147,11 @@ class ContactStage:
         """Per side the 4x4 sole target in the world at sample ``k``: the (anchored) plan, plus
         the admittance's horizontal and the force difference's vertical offsets, times the CoP
         admittance's rotation."""
+        if self._plan_soles:  # no anchor, no rotation: the plan shifted by the offsets (same additions)
+            fa, fd = self.foot_admittance, self.force_difference
+            (l0, l1), (r0, r1) = fa.offset_m("left").tolist(), fa.offset_m("right").tolist()
+            return {"left": ref.sole_pose_shifted("left", k, l0, l1, fd.offset_m("left")),
+                    "right": ref.sole_pose_shifted("right", k, r0, r1, fd.offset_m("right"))}
         soles = {}
         for side in SIDES:
             T = self.stance_anchor.sole_target(side, k, ref)

@@ -67,3 +67,12 @@ class TrackingLaw:
         e = phi - x_hat
         g = self._gain_arrays
         return np.array([mu[0] - g[0] @ e[0], mu[1] - g[1] @ e[1]])
+
+    def zmp_command_of_errors(self, mu_x: float, mu_y: float, e_x: tuple[float, float],
+                              e_y: tuple[float, float]) -> np.ndarray:
+        """:meth:`zmp_command` with mu per axis and the errors e = phi - x_hat (position,
+        velocity) per axis given as floats: the same dot products K e (numpy's, which may fuse
+        them) and subtractions, without the (2, 2) arrays (the controller's per-step path)."""
+        g = self._gain_arrays
+        return np.array([mu_x - g[0] @ np.array(e_x), mu_y - g[1] @ np.array(e_y)])
+

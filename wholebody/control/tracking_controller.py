@@ -190,6 +190,7 @@ class TrackingController:
             context = replace(context, com_init_in_world_m=self.com_bias.corrected(context.com_init_in_world_m))
         self._reference = build_reference(context, state)
         self._cache = ReferenceCache()
+        self._last_planned: tuple | None = None  # (reference, sample, planned polygon, its changes)
         if self._polygon_mode is None:
             self._polygon_mode = "planned"
         delay_samples = int(round(float(context.sensing_delay_s) / self.dt_s))
@@ -240,9 +241,9 @@ class TrackingController:
                     ref, planned = stepped, self._planned_support(stepped, k)
         (c0, c1), (cd0, cd1) = c[:2].tolist(), cd[:2].tolist()
         (r0, r1), (rd0, rd1) = ref.com_m[k, :2].tolist(), ref.com_vel_mps[k, :2].tolist()
-        x_hat = np.array([[c0, cd0], [c1, cd1]])
-        phi = np.array([[r0, rd0], [r1, rd1]])
-        u_des = self.law.zmp_command(ref.zmp_m[k], phi, x_hat)
+        mu0, mu1 = ref.zmp_m[k].tolist()
+        # (6) with e = phi - x_hat per axis on floats (law.zmp_command's operations)
+        u_des = self.law.zmp_command_of_errors(mu0, mu1, (r0 - c0, rd0 - cd0), (r1 - c1, rd1 - cd1))
         polygon = planned if self._polygon_mode == "planned" else state.support_polygon_in_world_m
         polygon = contact.support_polygon(k, ref, polygon)
         inner.reference_com_m = ref.com_m[k]
@@ -269,6 +270,16 @@ class TrackingController:
         """``ref.support_polygon(k)``, the same array while the planned contacts and the
         positions of the feet in contact do not change (so the inner loop reuses its hulls)."""
         kk = min(k, ref.n - 1)
+        last = self._last_planned
+        if last is not None and last[0] is ref:
+            # the next sample with the same planned contacts and (bitwise) positions of the feet
+            # in contact: the same key, so the same cached polygon
+            changes = last[3]
+            if kk == last[1] or (kk == last[1] + 1 and not changes[kk]):
+                self._last_planned = (ref, kk, last[2], changes)
+                return last[2]
+        else:
+            changes = planned_support_changes(ref)
         key = ("polygon",)
         for side in ("left", "right"):
             c = bool(ref.in_contact[side][kk])
@@ -277,6 +288,7 @@ class TrackingController:
         polygon = cache.get(key)
         if polygon is None:
             polygon = cache[key] = ref.support_polygon(k)
+        self._last_planned = (ref, kk, polygon, changes)
         return polygon
 
     @property
@@ -337,6 +349,20 @@ class TrackingController:
             com_ref_in_world_m=ref.com_m[k].copy(),
             zmp_cmd_in_world_m=None if zmp_cmd is None else np.array(zmp_cmd),
         )
+
+
+def planned_support_changes(ref: Any) -> np.ndarray:
+    """Per sample k of ``ref``: True where the key of :meth:`TrackingController._planned_support`
+    (per side the planned contact and, in contact, the sole position's bytes) differs from
+    sample k - 1's (True at 0)."""
+    n = ref.n
+    changes = np.zeros(n, dtype=bool)
+    changes[0] = True
+    for side in ("left", "right"):
+        c = np.asarray(ref.in_contact[side][:n], dtype=bool)
+        raw = np.ascontiguousarray(ref.sole_position_m[side][:n]).view(np.uint8).reshape(n, -1)
+        changes[1:] |= (c[1:] != c[:-1]) | (c[1:] & c[:-1] & np.any(raw[1:] != raw[:-1], axis=1))
+    return changes
 
 
 def build_reference(context: ControllerContext, state: MeasuredState) -> Any:

@@ -26,7 +26,8 @@ def clean_vertices(vertices_in_world_m: np.ndarray) -> np.ndarray:
 
 def convex_hull(points: np.ndarray) -> np.ndarray:
     """Convex hull (Andrew's monotone chain) of 2-D points, counter-clockwise, no repeats, shape (n, 2)."""
-    pts = sorted({(float(p[0]), float(p[1])) for p in points})
+    # the rows as tuples of Python floats (tolist: the values float(p[0]), float(p[1]) give, at once)
+    pts = sorted(set(map(tuple, np.asarray(points, dtype=float)[:, :2].tolist())))
     if len(pts) <= 2:
         return np.array(pts, dtype=float).reshape(-1, 2)
 

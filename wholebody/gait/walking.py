@@ -74,6 +74,15 @@ class WalkingReference:
         T[:3, 3] = self.sole_position_m[side][min(k, self.zmp_m.shape[0] - 1)]
         return T
 
+    def sole_pose_shifted(self, side: str, k: int, dx_m: float, dy_m: float, dz_m: float) -> np.ndarray:
+        """:meth:`sole_pose` with its translation shifted by (dx, dy, dz) [m], the additions of
+        ``T[:2, 3] += (dx, dy); T[2, 3] += dz`` on floats (the controller's per-step sole targets)."""
+        T = _EYE4.copy()
+        T[:3, :3] = self.sole_rotation[side]
+        x, y, z = self.sole_position_m[side][min(k, self.zmp_m.shape[0] - 1)].tolist()
+        T[:3, 3] = (x + dx_m, y + dy_m, z + dz_m)
+        return T
+
     def trunk_rotation(self, k: int) -> np.ndarray:
         return self.trunk_rotation_in_world
 

@@ -31,7 +31,7 @@ import numpy as np
 
 from ..body.assets import configure_pybullet_search_path
 from ..exceptions import DependencyError, RobotModelError
-from .zmp import floor_wrench_from_ankle_sensor
+from .zmp import floor_wrench_from_ankle_sensor, foot_contact_wrench
 
 if TYPE_CHECKING:
     from ..body.model import RobotModel
@@ -350,6 +350,11 @@ class PyBulletBackend:
             pos = c[6]
             out[side].append((pos[0], pos[1], pos[2], fn, f))
         return out
+
+    def foot_contact_wrenches(self) -> dict[str, tuple[float, float, float, tuple[float, float, float]]]:
+        """Per side :func:`~wholebody.sim.zmp.foot_contact_wrench` of :meth:`foot_contacts`
+        (normal force, CoP x, y, total force on the foot in the world)."""
+        return {side: foot_contact_wrench(points) for side, points in self.foot_contacts().items()}
 
     def other_contacts(self) -> list[int]:
         """Links other than the feet touching the floor (a fall indicator)."""

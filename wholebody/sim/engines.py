@@ -3,7 +3,7 @@
 ``engine: pybullet`` (:class:`~wholebody.sim.backend.PyBulletBackend`, LCP contacts,
 velocity-level joint servos) or ``engine: mujoco``
 (:class:`~wholebody.sim.mujoco_backend.MuJoCoBackend`, soft convex contacts, position servos);
-both serve ``read``, ``set_joint_targets``, ``apply_force``, ``step``, ``foot_contacts``,
+both serve ``read``, ``set_joint_targets``, ``apply_force``, ``step``, ``foot_contacts``, ``foot_contact_wrenches``,
 ``ankle_floor_wrench``, ``other_contacts``, ``link_pose``, ``link_com_in_world_m``, ``close``,
 ``settings``, ``link_index``, ``time_s`` and ``step_count``.
 """

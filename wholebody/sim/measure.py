@@ -13,7 +13,7 @@ from typing import TYPE_CHECKING
 import numpy as np
 
 from .support import signed_margin, support_polygon
-from .zmp import combine_cops, cop_from_wrench, foot_contact_wrench
+from .zmp import combine_cops, cop_from_wrench
 
 if TYPE_CHECKING:
     from ..body.model import RobotModel
@@ -71,79 +71,78 @@ class Sensors:
         self._trunk_fid = model.frame_id(model.trunk_frame)
         self._corners = {s: model.feet[s].corners_in_sole_m for s in SIDES}
         self._rest_height = {s: model.feet[s].sole_height_above_ground_m for s in SIDES}
+        self._foot_frames = tuple((s, self._sole_fid[s], self._rest_height[s]) for s in SIDES)
         self._polygon = None
         self._polygon_key = None
-        self._polygon_soles: dict = {}
+        self._polygon_soles: tuple = ()
         self._lines: list = []
 
     def read(self) -> Measurement:
         """Read all sensors after a physics step (hot path: pure-Python floats where the
-        arrays are 3-vectors)."""
+        arrays are 3-vectors; the feet unrolled, every dict built once)."""
         pin, model, data = self._pin, self.model.model, self.model.data
         b = self.backend
         q, v = self.q, self.v
         b.read(q, v)
         com = np.array(pin.centerOfMass(model, data, q, v, False))  # runs forward kinematics (q, v)
         com_vel = np.array(data.vcom[0])
-        contacts = b.foot_contacts()
-        soles, forces, fzs, cops, cops_ft, fzs_ft, contact, tilt, lift = {}, {}, {}, {}, {}, {}, {}, {}, {}
-        keys: dict = {}
-        for s in SIDES:
-            H = pin.updateFramePlacement(model, data, self._sole_fid[s]).homogeneous
-            soles[s] = H
+        wrenches = b.foot_contact_wrenches()  # per side foot_contact_wrench(foot_contacts()[side])
+        update = pin.updateFramePlacement
+        feet = []
+        for s, fid, rest_height in self._foot_frames:
+            H = update(model, data, fid).homogeneous
             rows = H.tolist()
             (r00, r01, r02, tx), (r10, r11, r12, ty), (r20, r21, r22, tz), _ = rows
-            keys[s] = (tx, ty, tz, r01, r02, r10, r12, r20, r21)
-            fz, cx, cy, forces[s] = foot_contact_wrench(contacts[s])
-            fzs[s] = fz
-            cops[s] = (cx, cy)
+            fz, cx, cy, force = wrenches[s]
             in_contact = fz > CONTACT_FORCE_THRESHOLD_N
-            contact[s] = in_contact
-            tilt[s] = math.acos(r22 if r22 < 1.0 else 1.0)
-            lift[s] = tz - self._rest_height[s]
             if in_contact:
                 Fg, Mg, sensor_point = b.ankle_floor_wrench(s, rows)
-                cops_ft[s] = cop_from_wrench(Fg, Mg, sensor_point)
-                fzs_ft[s] = Fg[2]
+                cop_ft, fz_ft = cop_from_wrench(Fg, Mg, sensor_point), Fg[2]
             else:
-                cops_ft[s] = (math.nan, math.nan)
-                fzs_ft[s] = 0.0
-        zmp = combine_cops((fzs["left"], fzs["right"]), (cops["left"], cops["right"]))
-        zmp_ft = combine_cops((fzs_ft["left"], fzs_ft["right"]), (cops_ft["left"], cops_ft["right"]))
-        polygon = self._support(soles, contact, keys)
+                cop_ft, fz_ft = (math.nan, math.nan), 0.0
+            feet.append((H, (tx, ty, tz, r01, r02, r10, r12, r20, r21), fz, (cx, cy), force, in_contact,
+                         math.acos(r22 if r22 < 1.0 else 1.0), tz - rest_height, cop_ft, fz_ft))
+        (Hl, key_l, fz_l, cop_l, f_l, c_l, tilt_l, lift_l, cft_l, fzft_l), \
+            (Hr, key_r, fz_r, cop_r, f_r, c_r, tilt_r, lift_r, cft_r, fzft_r) = feet
+        zmp = combine_cops((fz_l, fz_r), (cop_l, cop_r))
+        zmp_ft = combine_cops((fzft_l, fzft_r), (cft_l, cft_r))
+        contact = {"left": c_l, "right": c_r}
+        soles = {"left": Hl, "right": Hr}
+        polygon = self._support(soles, contact, key_l + key_r)
         margin = self._margin(zmp, polygon)
-        r22 = float(pin.updateFramePlacement(model, data, self._trunk_fid).rotation[2, 2])
+        r22 = update(model, data, self._trunk_fid).rotation[2, 2]
         trunk_tilt = math.acos(r22 if r22 < 1.0 else 1.0)
         return Measurement(
             time_s=b.time_s, q_pin=q.copy(), v_pin=v.copy(), com_in_world_m=com, com_vel_in_world_mps=com_vel,
-            sole_in_world=soles, force_in_world_n=forces, normal_force_n=fzs, cop_in_world_m=cops,
-            cop_ft_in_world_m=cops_ft, zmp_contacts_in_world_m=zmp, zmp_ft_in_world_m=zmp_ft, contact=contact,
-            support_polygon_m=polygon, support_margin_m=margin, foot_tilt_rad=tilt, foot_lift_m=lift,
+            sole_in_world=soles, force_in_world_n={"left": f_l, "right": f_r},
+            normal_force_n={"left": fz_l, "right": fz_r}, cop_in_world_m={"left": cop_l, "right": cop_r},
+            cop_ft_in_world_m={"left": cft_l, "right": cft_r}, zmp_contacts_in_world_m=zmp, zmp_ft_in_world_m=zmp_ft,
+            contact=contact, support_polygon_m=polygon, support_margin_m=margin,
+            foot_tilt_rad={"left": tilt_l, "right": tilt_r}, foot_lift_m={"left": lift_l, "right": lift_r},
             trunk_tilt_rad=trunk_tilt, base_height_m=float(q[2]),
         )
 
-    def _support(self, soles: dict, contact: dict, keys: dict) -> np.ndarray:
+    def _support(self, soles: dict, contact: dict, keys: tuple) -> np.ndarray:
         """Support polygon, recomputed only when the contacts changed or a sole moved more
-        than :data:`POLYGON_REUSE_TOLERANCE_M` (``keys``: sole translation and the rotation
-        entries that move the corners, per side)."""
+        than :data:`POLYGON_REUSE_TOLERANCE_M` (``keys``: per side, left then right, the sole
+        translation and the rotation entries that move the corners)."""
         key = (contact["left"], contact["right"])
         if self._polygon is not None and key == self._polygon_key:
             # reuse unless some |a - b| >= tol (a NaN difference does not count, as in a loop of
             # `if abs(a - b) >= tol: break`), with the loop in C (map) instead of Python
-            moved = POLYGON_REUSE_TOLERANCE_M.__le__
-            prev = self._polygon_soles
-            if not any(any(map(moved, map(abs, map(operator.sub, keys[s], prev[s])))) for s in SIDES):
+            if not any(map(POLYGON_REUSE_TOLERANCE_M.__le__, map(abs, map(operator.sub, keys, self._polygon_soles)))):
                 return self._polygon
         corners = {s: self._corners[s] @ soles[s][:3, :3].T + soles[s][:3, 3] for s in SIDES}
         polygon = support_polygon(corners, contact)
         self._polygon, self._polygon_key = polygon, key
-        self._polygon_soles = dict(keys)
+        self._polygon_soles = keys
         # edge lines (a, b, c) with a x + b y - c = signed distance (> 0 inside, ccw)
-        n = len(polygon)
+        pts = polygon.tolist()
+        n = len(pts)
         lines = []
         for i in range(n):
-            ax, ay = polygon[i]
-            bx, by = polygon[(i + 1) % n]
+            ax, ay = pts[i]
+            bx, by = pts[(i + 1) % n]
             ex, ey = bx - ax, by - ay
             length = math.hypot(ex, ey)
             lines.append((-ey / length, ex / length, (-ey * ax + ex * ay) / length))

@@ -282,6 +282,60 @@ class MuJoCoBackend:
             out[side].append((x, y, z, fn, f))
         return out
 
+    def foot_contact_wrenches(self) -> dict[str, tuple[float, float, float, tuple[float, float, float]]]:
+        """Per side :func:`~wholebody.sim.zmp.foot_contact_wrench` of :meth:`foot_contacts`
+        (normal force, CoP x, y, total force on the foot in the world), in one pass over the
+        contacts without building the point lists: the same float operations in the same order
+        (``tests/test_hot_path.py`` checks ``==``)."""
+        d = self.d
+        lz = lsx = lsy = lfx = lfy = lfz = 0.0
+        rz = rsx = rsy = rfx = rfy = rfz = 0.0
+        if d.ncon:
+            floor, sides = self.floor_geom, self._foot_side_of_geom
+            con = d.contact
+            efc = None
+            if self._elliptic:  # see foot_contacts: efc_force at efc_address is mj_contactForce's copy
+                dims, adrs = con.dim.tolist(), con.efc_address.tolist()
+                if min(dims) == 3 and min(adrs) >= 0:
+                    efc = d.efc_force.tolist()
+            w, contact_force, m = self._wrench, self._contact_force, self.m
+            frames, positions = con.frame.tolist(), con.pos.tolist()
+            for i, (g1, g2) in enumerate(con.geom.tolist()):
+                if g1 == floor:
+                    g, sign = g2, 1.0
+                elif g2 == floor:
+                    g, sign = g1, -1.0
+                else:
+                    continue
+                side = sides.get(g)
+                if side is None:
+                    continue
+                if efc is not None:
+                    a = adrs[i]
+                    fn, t1, t2 = efc[a], efc[a + 1], efc[a + 2]
+                else:
+                    contact_force(m, d, i, w)
+                    fn, t1, t2 = w[:3].tolist()
+                fr = frames[i]
+                x, y, _ = positions[i]
+                if side == "left":
+                    lz += fn
+                    lsx += fn * x
+                    lsy += fn * y
+                    lfx += sign * (fn * fr[0] + t1 * fr[3] + t2 * fr[6])
+                    lfy += sign * (fn * fr[1] + t1 * fr[4] + t2 * fr[7])
+                    lfz += sign * (fn * fr[2] + t1 * fr[5] + t2 * fr[8])
+                else:
+                    rz += fn
+                    rsx += fn * x
+                    rsy += fn * y
+                    rfx += sign * (fn * fr[0] + t1 * fr[3] + t2 * fr[6])
+                    rfy += sign * (fn * fr[1] + t1 * fr[4] + t2 * fr[7])
+                    rfz += sign * (fn * fr[2] + t1 * fr[5] + t2 * fr[8])
+        nan = math.nan
+        return {"left": (0.0, nan, nan, (lfx, lfy, lfz)) if lz <= 0.0 else (lz, lsx / lz, lsy / lz, (lfx, lfy, lfz)),
+                "right": (0.0, nan, nan, (rfx, rfy, rfz)) if rz <= 0.0 else (rz, rsx / rz, rsy / rz, (rfx, rfy, rfz))}
+
     def other_contacts(self) -> list[int]:
         """Bodies other than the feet touching the floor (a fall indicator)."""
         return sorted({int(self.m.geom_bodyid[g]) for _, _, g, _ in self._floor_contacts()
