@@ -1,0 +1,402 @@
+"""The plant each engine presents to the controller, and what the cross-engine gaps of the walk
+come from (docs/engines.md, "Disagreements, each explained").
+
+Two measurements:
+
+- ``--push-timing``: the walk with the lateral push (``walk_8_steps_lateral_push`` and its 3 ms
+  oracle variant) with the push start moved in steps, per engine. Every run records the swing
+  foot's touchdown before / during the push (the contact flag turning on); the peak y error and the
+  commanded-vs-measured ZMP RMS during the push are printed against the push start *relative to
+  that touchdown*. If the engines' curves agree at equal relative timing, the gap at the scenario's
+  nominal start is the touchdown time, not the response to the push.
+- ``--dither``: the measured plant from the commanded CoM (the IK target) to the measured ZMP and
+  to the measured CoM, per axis: a multisine dither (one component per frequency) is added to the
+  controller's CoM target; the same run without the dither is the baseline, so the difference of
+  the two deterministic runs is the answer to the dither alone. Closed-loop identification by the
+  indirect method: P = Y / U with Y (measured ZMP or CoM) and U (the commanded CoM actually sent,
+  dither plus the controller's reaction) both fitted at the dither frequencies against the
+  dither (:func:`frequency_response`). Also T = (measured ZMP) / (commanded ZMP u) if the
+  controller commands one. Windows: quiet standing, or the walk's single / double support.
+
+    python scripts/plant_response.py --push-timing
+    python scripts/plant_response.py --dither --engines pybullet,mujoco --axes x,y
+"""
+
+from __future__ import annotations
+
+import argparse
+from pathlib import Path
+
+import numpy as np
+
+LIBRARY = Path(__file__).resolve().parent / "scenarios"
+
+
+def rising_edges(flag: np.ndarray) -> np.ndarray:
+    """Sample indices where a boolean series turns True (a touchdown in a contact flag)."""
+    f = np.asarray(flag, dtype=bool)
+    return np.flatnonzero(f[1:] & ~f[:-1]) + 1
+
+
+def fit_sinusoids(y: np.ndarray, t_s: np.ndarray, freqs_hz: np.ndarray, mask: np.ndarray | None = None,
+                  segments: np.ndarray | None = None) -> np.ndarray:
+    """Least-squares phasors of ``y`` at ``freqs_hz`` over the samples in ``mask``: y ~ sum_k
+    Re(Y_k exp(i 2 pi f_k t)) + a constant and a linear trend per segment (``segments``: an integer
+    label per sample, e.g. one per support phase, so windows that are not contiguous can be fitted
+    together). Returns the complex amplitudes Y_k (same units as y)."""
+    y = np.asarray(y, dtype=float)
+    t = np.asarray(t_s, dtype=float)
+    m = np.ones(len(y), dtype=bool) if mask is None else np.asarray(mask, dtype=bool)
+    seg = np.zeros(len(y), dtype=int) if segments is None else np.asarray(segments, dtype=int)
+    cols = []
+    for f in freqs_hz:
+        w = 2.0 * np.pi * f * t
+        cols += [np.cos(w), -np.sin(w)]
+    for s in np.unique(seg[m]):
+        ind = (seg == s).astype(float)
+        tc = t - np.mean(t[m & (seg == s)])
+        cols += [ind, ind * tc]
+    A = np.stack(cols, axis=1)[m]
+    coef, *_ = np.linalg.lstsq(A, y[m], rcond=None)
+    n = len(freqs_hz)
+    return coef[0:2 * n:2] + 1j * coef[1:2 * n:2]
+
+
+def frequency_response(r: np.ndarray, u: np.ndarray, y: np.ndarray, t_s: np.ndarray, freqs_hz: np.ndarray,
+                       mask: np.ndarray | None = None, segments: np.ndarray | None = None) -> dict:
+    """Indirect closed-loop estimate of the plant u -> y at ``freqs_hz``: both u (the input actually
+    applied: excitation ``r`` plus the loop's reaction) and y are fitted against the excitation's
+    frequencies and P = Y / U. Returns P, and U / R (how much of the excitation reached u)."""
+    R = fit_sinusoids(r, t_s, freqs_hz, mask, segments)
+    U = fit_sinusoids(u, t_s, freqs_hz, mask, segments)
+    Y = fit_sinusoids(y, t_s, freqs_hz, mask, segments)
+    return {"P": Y / U, "U_over_R": U / R, "R": R, "U": U, "Y": Y}
+
+
+WALKS = {"0 ms": "walk_8_steps_lateral_push", "3 ms": "realism/oracle_3ms_walk_8_steps_lateral_push"}
+"""The walk with the lateral push, undelayed and with 3 ms of oracle sensing delay (docs/realism.md)."""
+
+
+def push_timing_run(scenario: str, engine: str, push_start_s: float | None, duration_s: float | None = None) -> dict:
+    """One walk run with its (first) push moved to ``push_start_s`` (None: as written), for the
+    scenario's duration (or ``duration_s``; the walk's reference depends on the run's duration, so
+    a shortened run is not the same walk). Returns the push start, the touchdown of a
+    swing foot nearest before or inside the push (s), the summary's peak y / sigma_y and its time,
+    the commanded-vs-measured ZMP RMS during the push (x, y) and the same RMS with the first
+    ``TRANSIENT_S`` after every touchdown inside the push left out."""
+    from wholebody.scenario.loader import load_scenario
+    from wholebody.scenario.runner import run_scenario
+    from wholebody.scenario.schema import scenario_to_dict, validate_scenario, with_engine
+
+    data = scenario_to_dict(load_scenario(LIBRARY / f"{scenario}.yaml"))
+    push = data["pushes"][0]
+    if push_start_s is not None:
+        push["start_s"] = float(push_start_s)
+    if duration_s is not None:
+        data["duration_s"] = float(duration_s)
+    result = run_scenario(with_engine(validate_scenario(data), engine))
+    ts, s = result.timeseries, result.summary
+    t = ts["time_s"]
+    pushed = np.any(ts["push_force_n"] != 0.0, axis=1)
+    k0 = int(np.flatnonzero(pushed)[0])
+    downs = np.sort(np.concatenate([rising_edges(ts["contact_left"]), rising_edges(ts["contact_right"])]))
+    near = downs[(downs <= np.flatnonzero(pushed)[-1])]
+    td = int(near[np.argmin(np.abs(near - k0))]) if near.size else -1
+    d = ts["zmp_contacts_m"][:, :2] - ts["zmp_cmd_m"][:, :2]
+    clean = pushed.copy()
+    for k in downs:
+        clean[k:k + int(round(TRANSIENT_S / (t[1] - t[0])))] = False
+    ey = ts["zmp_contacts_m"][:, 1] - ts["zmp_ref_m"][:, 1]
+    kp = int(np.argmax(np.abs(ey)))
+    return {"engine": engine, "push_start_s": float(push["start_s"]), "touchdown_s": float(t[td]) if td >= 0 else float("nan"),
+            "fell": bool(s["fell"]), "peak_y_sigma": s["zmp"]["y"]["peak_error_m"] / s["zmp"]["y"]["sigma_m"],
+            "peak_y_time_s": float(t[kp]),
+            "cmd_rms_mm": 1e3 * np.sqrt(np.mean(d[pushed] ** 2, axis=0)),
+            "cmd_rms_clean_mm": 1e3 * np.sqrt(np.mean(d[clean] ** 2, axis=0)) if clean.any() else np.full(2, np.nan)}
+
+
+TRANSIENT_S = 0.05
+"""The touchdown transient left out of the 'clean' commanded-vs-measured RMS (s after contact)."""
+
+
+def push_timing(engines: list[str], offsets_ms: list[float], walks: list[str]) -> None:
+    print("| walk | engine | push start [s] | touchdown [s] | push start - touchdown [ms] | fell | peak y / sigma_y (at [s]) | "
+          "cmd-vs-meas RMS during the push x / y [mm] | same without 50 ms after touchdown x / y [mm] |")
+    print("|---|---|---|---|---|---|---|---|---|")
+    for walk in walks:
+        for engine in engines:
+            for off in offsets_ms:
+                r = push_timing_run(WALKS[walk], engine, 3.7 + 1e-3 * off)
+                print(f"| {walk} | {engine} | {r['push_start_s']:.3f} | {r['touchdown_s']:.3f} | "
+                      f"{1e3 * (r['push_start_s'] - r['touchdown_s']):+.0f} | {'yes' if r['fell'] else 'no'} | "
+                      f"{r['peak_y_sigma']:.3f} ({r['peak_y_time_s']:.3f}) | {r['cmd_rms_mm'][0]:.2f} / {r['cmd_rms_mm'][1]:.2f} | "
+                      f"{r['cmd_rms_clean_mm'][0]:.2f} / {r['cmd_rms_clean_mm'][1]:.2f} |", flush=True)
+
+
+
+JUMP_M = 0.01
+"""A one-sample change of the measured ZMP above this is a contact-set switch (a CoP jump)."""
+MEDIAN_SAMPLES = 11
+"""Running-median width (samples, 11 ms) that removes CoP jumps lasting a few samples."""
+
+
+def one_sample_jumps(zmp_m: np.ndarray, threshold_m: float = JUMP_M) -> np.ndarray:
+    """Indices k where abs(zmp[k] - zmp[k-1]) > ``threshold_m``."""
+    z = np.asarray(zmp_m, dtype=float)
+    return np.flatnonzero(np.abs(np.diff(z)) > threshold_m) + 1
+
+
+def running_median(x: np.ndarray, width: int = MEDIAN_SAMPLES) -> np.ndarray:
+    """Centered running median (edges: the nearest full window's values repeated by scipy)."""
+    from scipy.ndimage import median_filter
+
+    return median_filter(np.asarray(x, dtype=float), size=width, mode="nearest")
+
+
+def walk_events(scenario: str, engine: str) -> dict:
+    """The walk on one engine as written: the commanded-vs-measured RMS during the push per axis,
+    its 3 largest samples (value, ms after the last touchdown before them) and the RMS without
+    them; one-sample ZMP jumps (> :data:`JUMP_M`, either axis) over the run and within 0.3 s of the
+    push start; the peak y error raw and of the :data:`MEDIAN_SAMPLES` running median; the min
+    support margin and whether a jump lies within 3 samples of it."""
+    from wholebody.scenario.loader import load_scenario
+    from wholebody.scenario.runner import run_scenario
+    from wholebody.scenario.schema import with_engine
+
+    result = run_scenario(with_engine(load_scenario(LIBRARY / f"{scenario}.yaml"), engine))
+    ts, s = result.timeseries, result.summary
+    t = ts["time_s"]
+    pushed = np.any(ts["push_force_n"] != 0.0, axis=1)
+    k0 = int(np.flatnonzero(pushed)[0])
+    downs = np.sort(np.concatenate([rising_edges(ts["contact_left"]), rising_edges(ts["contact_right"])]))
+    d = ts["zmp_contacts_m"][:, :2] - ts["zmp_cmd_m"][:, :2]
+    idx = np.flatnonzero(pushed)
+    out = {"engine": engine, "fell": bool(s["fell"]), "touchdowns_s": t[downs]}
+    for a, name in enumerate("xy"):
+        v = d[idx, a]
+        top = np.argsort(np.abs(v))[::-1][:3]
+        since = [int(idx[j] - downs[downs <= idx[j]][-1]) if np.any(downs <= idx[j]) else -1 for j in top]
+        out[f"cmd_rms_{name}_mm"] = 1e3 * float(np.sqrt(np.mean(v ** 2)))
+        out[f"top3_{name}"] = [(1e3 * float(v[j]), ms) for j, ms in zip(top, since)]
+        out[f"cmd_rms_{name}_without_top3_mm"] = 1e3 * float(np.sqrt(np.mean(np.delete(v, top) ** 2)))
+    jumps = np.union1d(one_sample_jumps(ts["zmp_contacts_m"][:, 0]), one_sample_jumps(ts["zmp_contacts_m"][:, 1]))
+    out["jumps_run"] = int(jumps.size)
+    out["jumps_push"] = int(np.sum((jumps >= k0) & (jumps < k0 + 300)))
+    ey = ts["zmp_contacts_m"][:, 1] - ts["zmp_ref_m"][:, 1]
+    sig = s["zmp"]["y"]["sigma_m"]
+    med = running_median(ey)
+    out["peak_y_sigma"] = float(np.max(np.abs(ey)) / sig)
+    out["peak_y_time_s"] = float(t[np.argmax(np.abs(ey))])
+    out["median_peak_y_sigma"] = float(np.max(np.abs(med)) / sig)
+    out["median_peak_y_time_s"] = float(t[np.argmax(np.abs(med))])
+    km = int(np.nanargmin(ts["support_margin_m"]))
+    out["min_margin_mm"] = 1e3 * float(ts["support_margin_m"][km])
+    out["min_margin_time_s"] = float(t[km])
+    out["min_margin_at_jump"] = bool(np.any(np.abs(jumps - km) <= 3))
+    mm = running_median(ts["support_margin_m"])
+    out["median_min_margin_mm"] = 1e3 * float(np.nanmin(mm))
+    return out
+
+
+def walk_events_table(engines: list[str], walks: list[str]) -> None:
+    print("| walk | engine | cmd-vs-meas RMS during the push x / y [mm] | 3 largest samples x [mm] (ms after touchdown) | "
+          "RMS without them x / y [mm] | one-sample ZMP jumps > 10 mm: run / first 0.3 s of the push | "
+          "peak y / sigma_y (at [s]) | 11 ms running median: peak y / sigma_y (at [s]) | min margin [mm] (at [s], at a jump) | "
+          "running median: min margin [mm] |")
+    print("|---|---|---|---|---|---|---|---|---|---|")
+    for walk in walks:
+        for engine in engines:
+            r = walk_events(WALKS[walk], engine)
+            top = ", ".join(f"{v:.1f} ({ms})" for v, ms in r["top3_x"])
+            print(f"| {walk} | {engine} | {r['cmd_rms_x_mm']:.2f} / {r['cmd_rms_y_mm']:.2f} | {top} | "
+                  f"{r['cmd_rms_x_without_top3_mm']:.2f} / {r['cmd_rms_y_without_top3_mm']:.2f} | {r['jumps_run']} / {r['jumps_push']} | "
+                  f"{r['peak_y_sigma']:.3f} ({r['peak_y_time_s']:.3f}) | {r['median_peak_y_sigma']:.3f} ({r['median_peak_y_time_s']:.3f}) | "
+                  f"{r['min_margin_mm']:.1f} ({r['min_margin_time_s']:.3f}, {'yes' if r['min_margin_at_jump'] else 'no'}) | "
+                  f"{r['median_min_margin_mm']:.1f} |", flush=True)
+
+
+FREQS_HZ = np.array([1.0, 2.0, 3.0, 5.0, 7.0, 10.0, 15.0, 22.0, 33.0, 47.0, 68.0, 100.0, 150.0, 220.0, 330.0, 470.0])
+"""Dither frequencies (one multisine component each)."""
+STAND = """
+robot: talos
+controller: robust
+engine: {engine}
+duration_s: {duration_s}
+gait: {{type: stand}}
+"""
+WALK = "walk_8_steps_lateral_push"
+
+
+def dither_signal(t_s: np.ndarray, freqs_hz: np.ndarray, amplitude_m: float, low_amplitude_m: float,
+                  start_s: float) -> np.ndarray:
+    """The multisine: amplitude ``low_amplitude_m`` below 20 Hz, ``amplitude_m`` from 20 Hz, phases
+    spread (Schroeder) so that the components do not add up at one instant; 0 before ``start_s``,
+    a 0.1 s ramp after it."""
+    t = np.asarray(t_s, dtype=float)
+    out = np.zeros_like(t)
+    n = len(freqs_hz)
+    for i, f in enumerate(freqs_hz):
+        a = low_amplitude_m if f < 20.0 else amplitude_m
+        out += a * np.cos(2.0 * np.pi * f * (t - start_s) - np.pi * i * (i + 1) / n)
+    return out * np.clip((t - start_s) / 0.1, 0.0, 1.0)
+
+
+def dithered_run(engine: str, where: str, axis: int, dither, walk: bool, duration_s: float,
+                 sim_overrides: dict | None = None) -> dict:
+    """One run with ``dither(t)`` (m) added on ``axis`` to the controller's CoM target
+    (``where='com'``: the IK target; the record's ``com_cmd_m`` holds it) or to the tracking
+    law's ZMP command u (``where='zmp'``: before the inner loop's clamp; ``zmp_cmd_m`` holds it).
+    ``dither=None``: the baseline. Standing (robust, :data:`STAND`) or the walk (:data:`WALK`,
+    its push removed). Returns the timeseries."""
+    from dataclasses import replace
+
+    from wholebody.scenario.loader import load_scenario, load_scenario_text
+    from wholebody.scenario.runner import TalosRun
+    from wholebody.scenario.schema import scenario_to_dict, validate_scenario, with_engine
+    from wholebody.sim.engines import default_settings
+
+    if walk:
+        data = scenario_to_dict(load_scenario(LIBRARY / f"{WALK}.yaml"))
+        data["pushes"] = []
+        data["duration_s"] = float(duration_s)
+        sc = with_engine(validate_scenario(data), engine)
+    else:
+        sc = load_scenario_text(STAND.format(engine=engine, duration_s=duration_s))
+    settings = replace(default_settings(engine, 0.001), **sim_overrides) if sim_overrides else None
+    run = TalosRun(sc, sim_settings=settings)
+    dt = run.dt
+    if dither is not None and where == "com":
+        step = run.controller.step
+
+        def dithered_step(state):
+            targets = step(state)
+            com = np.array(targets.com_in_world_m, dtype=float)
+            com[axis] += dither(state.time_s + dt)  # acts (and is recorded) at the next step
+            return replace(targets, com_in_world_m=com)
+
+        run.controller.step = dithered_step
+    elif dither is not None and where == "zmp":
+        law = run.controller.law
+
+        class _DitheredLaw:
+            def zmp_command(self, mu, phi, x_hat):
+                u = np.array(law.zmp_command(mu, phi, x_hat), dtype=float)
+                u[axis] += dither(run.sensors_time_s + dt)
+                return u
+
+            def __getattr__(self, name):
+                return getattr(law, name)
+
+        run.sensors_time_s = 0.0
+        read = run.sensors.read
+
+        def read_and_keep_time():
+            m = read()
+            run.sensors_time_s = m.time_s
+            return m
+
+        run.sensors.read = read_and_keep_time
+        run.controller.law = _DitheredLaw()
+    elif dither is not None:
+        raise ValueError(f"where must be 'com' or 'zmp', not {where!r}")
+    try:
+        for k in range(run.n_steps):
+            if not run.step(k):
+                break
+        result = run.result(0.0)
+    finally:
+        run.close()
+    return result.timeseries
+
+
+def support_phase_masks(ts: dict, start_s: float) -> dict:
+    """Masks (and segment labels) of the samples after ``start_s``: 'single' (one foot in
+    contact), 'double' (both), 'all'; each contiguous stretch of a phase is one segment."""
+    t = ts["time_s"]
+    cl, cr = ts["contact_left"].astype(bool), ts["contact_right"].astype(bool)
+    late = t >= start_s
+    out = {}
+    for name, m in (("single", late & (cl ^ cr)), ("double", late & cl & cr), ("all", late)):
+        seg = np.cumsum(np.concatenate(([0], (m[1:] != m[:-1]).astype(int))))
+        out[name] = (m, seg)
+    return out
+
+
+def plant_response(engine: str, where: str, axis: int, walk: bool, duration_s: float, start_s: float,
+                   fit_from_s: float, amplitude_m: float, low_amplitude_m: float, freqs_hz: np.ndarray,
+                   sim_overrides: dict | None = None) -> dict:
+    """Baseline and dithered run; per support phase (walk) or over the quiet window (standing) the
+    responses of the measured ZMP and the measured CoM to the commanded CoM (``where='com'``,
+    P_zmp, P_com) or of the measured ZMP to the commanded ZMP (``where='zmp'``, T)."""
+    base = dithered_run(engine, where, axis, None, walk, duration_s, sim_overrides)
+    dith = dithered_run(engine, where, axis,
+                        lambda t: float(dither_signal(np.array([t]), freqs_hz, amplitude_m, low_amplitude_m, start_s)[0]),
+                        walk, duration_s, sim_overrides)
+    n = min(len(base["time_s"]), len(dith["time_s"]))
+    t = dith["time_s"][:n]
+    r = dither_signal(t, freqs_hz, amplitude_m, low_amplitude_m, start_s)
+    inp = "com_cmd_m" if where == "com" else "zmp_cmd_m"
+    du = dith[inp][:n, axis] - base[inp][:n, axis]
+    dz = dith["zmp_contacts_m"][:n, axis] - base["zmp_contacts_m"][:n, axis]
+    dc = dith["com_meas_m"][:n, axis] - base["com_meas_m"][:n, axis]
+    phases = support_phase_masks({k: v[:n] for k, v in dith.items()}, fit_from_s)
+    out = {}
+    for name in (("single", "double") if walk else ("all",)):
+        mask, seg = phases[name]
+        keep = freqs_hz >= (5.0 if walk else 0.0)
+        f = freqs_hz[keep]
+        z = frequency_response(r, du, dz, t, f, mask, seg)
+        c = frequency_response(r, du, dc, t, f, mask, seg)
+        out[name] = {"freqs_hz": f, "P_zmp": z["P"], "P_com": c["P"], "U_over_R": z["U_over_R"],
+                     "samples": int(mask.sum())}
+    return out
+
+
+def dither_table(engines: list[str], where: str, axes: list[int], walk: bool, args, variants: dict) -> None:
+    what = "measured ZMP / commanded CoM [m/m], arg [deg]; measured CoM / commanded CoM" if where == "com" \
+        else "measured ZMP / commanded ZMP u, arg [deg]; measured CoM / u"
+    print(f"| engine | settings | axis | phase | f [Hz] | {what} | commanded / dither |")
+    print("|---|---|---|---|---|---|---|")
+    runs = [(e, "default", None) for e in engines] + [("mujoco", n, ov) for n, ov in variants.items()]
+    for engine, vname, ov in runs:
+        for axis in axes:
+            res = plant_response(engine, where, axis, walk, args.duration, args.start, args.fit_from,
+                                 1e-6 * args.amplitude_um, 1e-6 * args.low_amplitude_um, FREQS_HZ, ov)
+            for phase, r in res.items():
+                for i, f in enumerate(r["freqs_hz"]):
+                    pz, pc, ur = r["P_zmp"][i], r["P_com"][i], r["U_over_R"][i]
+                    print(f"| {engine} | {vname} | {'xy'[axis]} | {phase} ({r['samples']}) | {f:g} | "
+                          f"{abs(pz):.3g}, {np.degrees(np.angle(pz)):.0f}; {abs(pc):.3g}, {np.degrees(np.angle(pc)):.0f} | "
+                          f"{abs(ur):.2f} |", flush=True)
+
+
+def main() -> None:
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("--engines", default="pybullet,mujoco")
+    ap.add_argument("--push-timing", action="store_true", help="the walk's push start moved (push_timing)")
+    ap.add_argument("--offsets-ms", default="-40,-31,-20,-10,0,10,22,31,40",
+                    help="push start offsets from the scenario's 3.7 s [ms] for --push-timing")
+    ap.add_argument("--walks", default="0 ms,3 ms", help="which walks for --push-timing (keys of WALKS)")
+    ap.add_argument("--walk-events", action="store_true", help="the walks as written: CoP jumps, medians (walk_events)")
+    ap.add_argument("--dither", choices=("com", "zmp"), help="the plant response: dither on the commanded CoM or ZMP")
+    ap.add_argument("--axes", default="x,y")
+    ap.add_argument("--walk", action="store_true", help="during the walk (its push removed), per support phase")
+    ap.add_argument("--duration", type=float, default=3.0, help="run length [s] (the walk: its 8.5 s)")
+    ap.add_argument("--start", type=float, default=0.8, help="dither start [s]")
+    ap.add_argument("--fit-from", type=float, default=1.0, help="fit window start [s]")
+    ap.add_argument("--amplitude-um", type=float, default=2.0, help="dither amplitude from 20 Hz [um]")
+    ap.add_argument("--low-amplitude-um", type=float, default=10.0, help="dither amplitude below 20 Hz [um]")
+    ap.add_argument("--kv500", action="store_true", help="also MuJoCo with kv 500 (kp 5e4)")
+    args = ap.parse_args()
+    engines = [e.strip() for e in args.engines.split(",")]
+    if args.push_timing:
+        push_timing(engines, [float(v) for v in args.offsets_ms.split(",")], [w.strip() for w in args.walks.split(",")])
+    if args.walk_events:
+        walk_events_table(engines, [w.strip() for w in args.walks.split(",")])
+    if args.dither:
+        variants = {"kv 500": {"servo_damping_nms": 500.0}} if args.kv500 else {}
+        dither_table(engines, args.dither, ["xy".index(a.strip()) for a in args.axes.split(",")], args.walk, args, variants)
+
+
+if __name__ == "__main__":
+    main()

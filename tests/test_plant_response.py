@@ -1,0 +1,111 @@
+"""scripts/plant_response.py (issue 11, docs/engines.md "Disagreements, each explained"): the
+closed-loop frequency-response estimate on known discrete systems, the touchdown and support-phase
+bookkeeping, and the dither."""
+
+from __future__ import annotations
+
+import importlib.util
+from pathlib import Path
+
+import numpy as np
+import pytest
+from scipy import signal
+
+SCRIPT = Path(__file__).resolve().parent.parent / "scripts" / "plant_response.py"
+
+
+def _module():
+    spec = importlib.util.spec_from_file_location("plant_response", SCRIPT)
+    mod = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(mod)
+    return mod
+
+
+DT = 0.001
+FREQS = np.array([2.0, 7.0, 33.0, 100.0, 220.0])
+
+
+def _plant_step(y_prev: float, u_prev2: float) -> float:
+    """y[k] = 0.9 y[k-1] + 0.3 u[k-2]: a first-order lag with two samples of delay."""
+    return 0.9 * y_prev + 0.3 * u_prev2
+
+
+def _plant_exact(f_hz: np.ndarray) -> np.ndarray:
+    z = np.exp(1j * 2.0 * np.pi * f_hz * DT)
+    return 0.3 * z ** -2 / (1.0 - 0.9 / z)
+
+
+def test_fit_sinusoids_recovers_phasors_with_offsets_per_segment():
+    """Amplitudes and phases of a multisine to 1e-9 over two disjoint windows, each with its own
+    constant and trend (what the per-support-phase fit relies on)."""
+    mod = _module()
+    t = np.arange(3000) * DT
+    true = np.array([1.0 + 0.5j, -0.2j, 0.3, 0.05 - 0.05j, 0.01j])
+    y = sum((a * np.exp(1j * 2 * np.pi * f * t)).real for a, f in zip(true, FREQS))
+    seg = (t > 1.5).astype(int)
+    y = y + np.where(seg == 0, 3.0 + 2.0 * t, -1.0 - 0.5 * t)
+    mask = (t < 1.2) | (t > 1.8)
+    got = mod.fit_sinusoids(y, t, FREQS, mask, seg)
+    assert np.max(np.abs(got - true)) < 1e-9
+
+
+def test_frequency_response_in_closed_loop_is_the_plant_not_the_loop():
+    """A known plant inside a feedback loop (u = r - 0.8 y, as the controller reacts to the dither's
+    effect): the indirect estimate Y / U equals the plant's exact frequency response to 1e-6, while
+    the naive Y / R (the closed loop) is off by far more."""
+    mod = _module()
+    n = 4000
+    t = np.arange(n) * DT
+    r = mod.dither_signal(t, FREQS, 1e-3, 1e-3, 0.2)
+    u, y = np.zeros(n), np.zeros(n)
+    for k in range(n):
+        y[k] = _plant_step(y[k - 1] if k else 0.0, u[k - 2] if k >= 2 else 0.0)
+        u[k] = r[k] - 0.8 * y[k]
+    mask = t >= 1.0
+    res = mod.frequency_response(r, u, y, t, FREQS, mask)
+    exact = _plant_exact(FREQS)
+    assert np.max(np.abs(res["P"] / exact - 1.0)) < 1e-6
+    assert np.max(np.abs(res["Y"] / res["R"] / exact - 1.0)) > 0.3
+    # scipy's own frequency response of the same plant agrees with the closed form
+    _, h = signal.freqz([0.0, 0.0, 0.3], [1.0, -0.9], worN=2 * np.pi * FREQS * DT)
+    assert np.max(np.abs(h / exact - 1.0)) < 1e-12
+
+
+def test_rising_edges_and_support_phases():
+    mod = _module()
+    left = np.array([1, 1, 0, 0, 1, 1, 1, 1, 0, 1], dtype=bool)
+    right = np.array([1, 1, 1, 1, 1, 0, 0, 1, 1, 1], dtype=bool)
+    assert list(mod.rising_edges(left)) == [4, 9]
+    assert list(mod.rising_edges(right)) == [7]
+    ts = {"time_s": np.arange(10) * DT, "contact_left": left, "contact_right": right}
+    ph = mod.support_phase_masks(ts, 0.0)
+    single, seg = ph["single"]
+    assert list(np.flatnonzero(single)) == [2, 3, 5, 6, 8]
+    assert len(np.unique(seg[single])) == 3  # three separate single-support stretches
+    assert list(np.flatnonzero(ph["double"][0])) == [0, 1, 4, 7, 9]
+
+
+def test_dither_signal_ramp_and_amplitudes():
+    """0 before the start, the full multisine after the 0.1 s ramp: its phasors are the stated
+    amplitudes (10 um below 20 Hz, 2 um from 20 Hz)."""
+    mod = _module()
+    t = np.arange(2000) * DT
+    r = mod.dither_signal(t, mod.FREQS_HZ, 2e-6, 10e-6, 0.5)
+    assert np.all(r[t <= 0.5] == 0.0)
+    amp = np.abs(mod.fit_sinusoids(r, t, mod.FREQS_HZ, t >= 0.6))
+    expected = np.where(mod.FREQS_HZ < 20.0, 10e-6, 2e-6)
+    assert np.max(np.abs(amp - expected)) < 1e-12
+
+
+def test_one_sample_jumps_and_running_median_remove_a_rattle():
+    """A smooth 50 mm bump with a 3-sample, 40 mm rattle on it: the jumps are found where the
+    rattle switches, and the 11-sample running median peaks at the bump (within 0.5 mm), not at
+    bump + rattle."""
+    mod = _module()
+    t = np.arange(400) * DT
+    smooth = 0.05 * np.exp(-((t - 0.2) / 0.05) ** 2)
+    z = smooth.copy()
+    z[198:201] += 0.04
+    assert list(mod.one_sample_jumps(z)) == [198, 201]
+    assert abs(np.max(z) - 0.09) < 1e-3
+    assert abs(np.max(mod.running_median(z)) - 0.05) < 5e-4
