@@ -175,15 +175,16 @@ def largest_signed(curve: list, index: int) -> tuple[Any, Any]:
 
 def seed_curve(curve: list) -> list:
     """The noise_seeds curve reduced over the seeds, per noise scale: ``(scale, seeds, [(min_x,
-    max_x), (min_y, max_y)], a on every seed, b on every seed)``."""
+    max_x), (min_y, max_y)], a on every seed, b on every seed, [mean_x, mean_y])``."""
     out = []
     for scale in sorted({v[0] for v, *_ in curve}):
         cs = [c for c in curve if c[0][0] == scale]
-        spans = []
+        spans, means = [], []
         for i in range(2):
             p = [c[1][i] for c in cs if c[1][i] is not None]
             spans.append((min(p), max(p)) if p else None)
-        out.append((scale, [c[0][1] for c in cs], spans, all(c[2] for c in cs), all(c[3] for c in cs)))
+            means.append(sum(p) / len(p) if p else None)
+        out.append((scale, [c[0][1] for c in cs], spans, all(c[2] for c in cs), all(c[3] for c in cs), means))
     return out
 
 
@@ -256,7 +257,7 @@ def seed_side_by_side(curves: dict[str, list]) -> list[str]:
         cells = []
         for i, ax in enumerate("xy"):
             sp, sm = (p[2][i] if p else None), (m[2][i] if m else None)
-            rels[ax] = _rel(None if sm is None else sum(sm) / 2, None if sp is None else sum(sp) / 2)
+            rels[ax] = _rel(m[5][i] if m else None, p[5][i] if p else None)
             cells += [_span(sp), _mark(rels[ax]) + _span(sm) + _mark(rels[ax])]
         lines.append(f"| {scale} | {', '.join(map(str, seeds))} | " + " | ".join(cells) +
                      f" | {yn[p[3] if p else None]} / {yn[m[3] if m else None]}"
@@ -268,7 +269,7 @@ def margin_of(knob: str, curve: list) -> tuple[str, str]:
     """Criteria (a) and (b) as text: the largest value kept (signed knobs: both sides), or for
     a non-numeric knob the values that keep it."""
     if knob == "noise_seeds":
-        red = [(s, None, a, b) for s, _, _, a, b in seed_curve(curve)]
+        red = [(s, None, a, b) for s, _, _, a, b, _ in seed_curve(curve)]
         return tuple(str(largest(red, i, True)) for i in (0, 1))  # type: ignore[return-value]
     if not all(isinstance(v, (int, float)) for v, *_ in curve):
         return tuple(", ".join(str(v) for v, *ok in curve if ok[i + 1]) or "none" for i in (0, 1))  # type: ignore
@@ -365,7 +366,7 @@ def _plot_engines(knob: str, curves: dict[str, list], png_dir: Path) -> Path:
             for i, name in enumerate("xy"):
                 lo = [s[2][i][0] for s in red]
                 hi = [s[2][i][1] for s in red]
-                mid = [(a + b) / 2 for a, b in zip(lo, hi)]
+                mid = [s[5][i] for s in red]
                 ax.errorbar(xs, mid, yerr=[[m - a for m, a in zip(mid, lo)], [b - m for m, b in zip(mid, hi)]],
                             fmt=style, color=colors[name], capsize=3, label=f"{engine}, wc {name} (seed min-max)")
         else:
@@ -442,7 +443,7 @@ def main() -> None:
             if knob == "noise_seeds":
                 print("\n| noise [x nominal] | seeds | wc x peak / sigma_x (min-max) | wc y peak / sigma_y (min-max) | "
                       "(a) on every seed | (b) on every seed |\n|---|---|---|---|---|---|")
-                for scale, seeds, spans, ok_a, ok_b in seed_curve(curve):
+                for scale, seeds, spans, ok_a, ok_b, _ in seed_curve(curve):
                     print(f"| {scale} | {', '.join(map(str, seeds))} | {_span(spans[0])} | {_span(spans[1])} | "
                           f"{'yes' if ok_a else 'no'} | {'yes' if ok_b else 'no'} |")
             summary.append((knob, engine, margin_of(knob, curve)))

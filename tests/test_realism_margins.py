@@ -9,6 +9,7 @@ import sys
 from contextlib import redirect_stdout
 from pathlib import Path
 
+import numpy as np
 import pytest
 
 from wholebody.campaign.store import ResultStore, read_results
@@ -110,6 +111,7 @@ def test_seed_spread_and_engine_side_by_side(rm):
     red = rm.seed_curve(pb)
     assert red[0][1] == [0, 1, 2]
     assert red[0][2][0] == pytest.approx((0.85, 0.87)) and red[0][2][1] == pytest.approx((0.84, 0.86))
+    assert red[0][5] == pytest.approx([0.86, 0.85])
     line = rm.seed_side_by_side({"pybullet": pb, "mujoco": mj})[2]
     # x means 0.86 vs 0.96: +11.6 % marked; y 0.85 vs 0.87: +2.4 % not; (a) fails on MuJoCo's seed 2
     assert "| **0.950-0.970** |" in line and "| 0.870-0.870 |" in line
@@ -189,3 +191,25 @@ def test_target_seed_campaigns_hold_the_target_scenarios():
         for name in names:  # seed 0 on PyBullet is the scenario file itself
             data = load_yaml((scenarios / f"{name}.yaml").read_text())
             assert case_id(scenario_to_dict(validate_scenario(data))) in ids
+
+
+def test_peak_split_on_a_synthetic_series():
+    spec = importlib.util.spec_from_file_location("realism_peak_split", SCRIPT.parent / "realism_peak_split.py")
+    mod = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(mod)
+    n = 2000
+    t = np.arange(n) * 0.001
+    mu = np.zeros(n)
+    u = np.where((t >= 0.5) & (t < 1.0), 0.04 * np.sin(np.pi * (t - 0.5) / 0.5) ** 2, 0.0)  # a smooth 0.5 s bump
+    z = u + 0.002 * np.sin(2 * np.pi * 100 * t) * (t > 1.1)  # a 100 Hz, 2 mm ringing after the push
+    z[1050] = 0.05  # the peak: 50 mm measured, command 0 there
+    force = np.zeros((n, 3))
+    force[(t >= 0.5) & (t < 1.0), 1] = 80.0
+    ts = {"time_s": t, "zmp_contacts_m": np.stack([0 * t, z], 1), "zmp_ref_m": np.stack([0 * t, mu], 1),
+          "zmp_cmd_m": np.stack([0 * t, u], 1), "push_force_n": force}
+    s = mod.peak_split(ts, "y", 0.055)
+    assert s["t_peak_s"] == pytest.approx(1.05) and s["peak_over_sigma"] == pytest.approx(0.05 / 0.055)
+    assert s["u_minus_mu_m"] == 0.0 and s["meas_minus_u_m"] == pytest.approx(0.05)
+    assert s["peak_abs_u_minus_mu_m"] == pytest.approx(0.04)
+    assert s["hf_rms_after_m"] == pytest.approx(0.002 / np.sqrt(2), rel=0.05)  # sine RMS, the 20 Hz high-pass passes it
+    assert s["hf_rms_push_m"] < 2e-4  # the bump is below 20 Hz
