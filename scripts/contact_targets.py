@@ -7,7 +7,8 @@ Usage: python scripts/contact_targets.py [--friction F] [--only quiet,capture,wa
        gait mappings, e.g. 'zmp_transfer_s: 0.1')
 Engine PyBullet (SimSettings defaults unless --sim), oracle sensing. One line per run: fell, peak ZMP error
 (mm and sigma, whole run incl. t = 0), commanded-vs-measured RMS during pushes, the summary's
-contact entry, the measured ZMP std from 3 s on, the mean internal force over the last 0.5 s.
+contact entry, the measured ZMP std from 3 s on, the mean internal force over the last 0.5 s; for
+quiet standing also the values at 1 / 5 / 10 / 20 / 30 s (``--quiet-s 30``: does anything grow).
 """
 
 from __future__ import annotations
@@ -42,6 +43,23 @@ def run_with_plan(text: str, options: dict):
         run.close()
 
 
+def growth(ts: dict) -> str:
+    """Quiet standing at 1 / 5 / 10 / 20 / 30 s (those within the run): internal force |f_int|,
+    ZMP error y (measured - reference), left sole drift from t = 0, left foot's |f_t| / f_n."""
+    t = ts["time_s"]
+    fi = np.hypot(*internal_force_n(ts["force_left_n"], ts["force_right_n"]).T)
+    ref_y = ts["zmp_ref_m"][:, 1]
+    err_y = np.abs(ts["zmp_contacts_m"][:, 1] - np.where(np.isfinite(ref_y), ref_y, ts["zmp_contacts_m"][0, 1]))
+    drift = np.hypot(*(ts["sole_left_m"][:, :2] - ts["sole_left_m"][0, :2]).T)
+    fl = ts["force_left_n"]
+    use = np.hypot(fl[:, 0], fl[:, 1]) / fl[:, 2]
+    ks = [int(round(c / (t[1] - t[0]))) - 1 for c in (1, 5, 10, 20, 30) if c <= t[-1] + 1e-9]
+    cols = lambda a, fmt: " / ".join(format(a[k], fmt) for k in ks)  # noqa: E731
+    return (f"  at {' / '.join(f'{t[k] + t[1] - t[0]:g}' for k in ks)} s: internal {cols(fi, '.1f')} N, "
+            f"ZMP error y {cols(err_y * 1e3, '.3f')} mm, left sole drift {cols(drift * 1e3, '.3f')} mm, "
+            f"friction use left {cols(use, '.3f')}")
+
+
 def line(name: str, text: str, options: dict) -> None:
     r, planned, weight_n = run_with_plan(text, options)
     s, ts = r.summary, r.timeseries
@@ -59,6 +77,8 @@ def line(name: str, text: str, options: dict) -> None:
           f"| ratio {c['peak_friction_ratio']:.3f} internal {c['peak_internal_force_n']:.1f} N slip "
           f"{c['max_slip_m'] * 1e3:.3f} mm chatter {c['chatter_fraction']:.4f} (friction {c['friction']:g}) "
           f"| ZMP std from 3 s {std} mm | internal last 0.5 s {float(np.nanmean(fi)):.1f} N", flush=True)
+    if name.startswith("quiet"):
+        print(growth(ts), flush=True)
     if planned is not None:  # walks and capture steps
         lo = liftoff_forces(ts["force_left_n"], ts["force_right_n"], planned, weight_n, 1e-3)
         if lo:

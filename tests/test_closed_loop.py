@@ -130,7 +130,10 @@ def test_capture_step_survives_a_rectangle_that_topples_the_rigid_posture():
     # the measured ZMP moves smoothly, and the feet no longer squeeze each other
     c = r.summary["contact"]
     n_chatter = round(c["chatter_fraction"] * len(r.timeseries["time_s"]))
-    assert n_chatter <= 3  # in the landing bounce (0.0006 over the 5 s run of docs/contact.md; ~570 before)
+    # in the landing bounce: 3 samples with the default friction anchors (contact breaking threshold
+    # 0.005; 10 at PyBullet's 0.02, whose stale anchors kick the landing), 3 without anchors;
+    # ~570 before the ZMP low-pass (docs/contact.md)
+    assert n_chatter <= 3
     late = r.timeseries["zmp_contacts_m"][r.timeseries["time_s"] >= 2.0]
     assert np.abs(np.diff(late, axis=0)).max() < 1e-3  # was +-150 mm from one ms to the next
     from wholebody.sim.contact_metrics import internal_force_n

@@ -79,20 +79,21 @@ def test_quiet_standing_is_quiet(controller):
 
 @pytest.mark.physics
 def test_friction_anchors_stop_the_standing_creep():
-    """Issue 10: with globalCFM alone (the default) a standing foot creeps 12-22 um/s at zero
-    tangential force (55 um after 3 s, rigid) and the rigid posture's squeeze ratchets up (26 N at
-    3 s, 117 N at 30 s); with ``friction_anchor`` (frictionERP 0.005, off by default: capture-step
-    landings bounce more) the feet hold: slip 0.2 um in 3 s, internal force constant at 13.0 N
-    (docs/contact.md, "Standing slip")."""
+    """Issue 10: with globalCFM alone (the opt-out, ``friction_anchor=False``) a standing foot
+    creeps 12-22 um/s at zero tangential force (55 um after 3 s, rigid) and the rigid posture's
+    squeeze ratchets up (26 N at 3 s, 117 N at 30 s); with the friction anchors (the PyBullet
+    default: frictionERP 0.005, contact breaking threshold 0.005) the feet hold: slip 0.2 um in
+    3 s, internal force constant at 13.0 N (docs/contact.md, "Standing slip")."""
     pytest.importorskip("pybullet")
     from wholebody.scenario.runner import run_scenario
     from wholebody.scenario.schema import Scenario
     from wholebody.sim.backend import SimSettings
 
     scenario = Scenario.model_validate({"robot": "talos", "controller": "rigid", "duration_s": 3.0})
-    creeping = run_scenario(scenario).summary["contact"]
-    assert creeping["max_slip_m"] > 3e-5  # the default's creep (55 um): the anchors are not on by default
-    r = run_scenario(scenario, sim_settings=SimSettings(friction_anchor=True))
+    creeping = run_scenario(scenario, sim_settings=SimSettings(friction_anchor=False)).summary["contact"]
+    assert creeping["max_slip_m"] > 3e-5  # the opt-out's creep (55 um)
+    r = run_scenario(scenario)  # the default: anchors on
+    assert r.summary["sim"]["friction_anchor"] is True
     c, ts = r.summary["contact"], r.timeseries
     assert c["max_slip_m"] < 1e-5  # 10 um: 5x below the creep of 3 s
     fi = np.hypot(*internal_force_n(ts["force_left_n"], ts["force_right_n"]).T)
@@ -138,13 +139,19 @@ def test_ground_friction_reaches_the_simulator_and_stays_out_of_default_case_ids
 
 
 def test_friction_erp_is_validated_and_inert_without_anchors():
-    """``SimSettings.friction_erp`` must be in (0, 1] (one-line ParameterError naming the field);
-    without ``friction_anchor`` it changes nothing (measured bit-identical: docs/contact.md)."""
+    """``SimSettings.friction_erp`` must be in (0, 1] and ``contact_breaking_threshold`` in
+    (0, 1] (one-line ParameterError naming the field); without ``friction_anchor`` neither changes
+    anything (frictionERP acts on anchored points only, measured bit-identical: docs/contact.md;
+    the threshold is not set without the anchors)."""
     from wholebody.exceptions import ParameterError
     from wholebody.sim.backend import SimSettings
 
     for bad in (0.0, -0.1, 1.5):
         with pytest.raises(ParameterError, match="sim.friction_erp"):
             SimSettings(friction_erp=bad)
-    assert SimSettings().friction_erp == 0.005 and SimSettings().friction_anchor is False
+    for bad in (0.0, -0.005, 2.0, float("nan")):
+        with pytest.raises(ParameterError, match="sim.contact_breaking_threshold"):
+            SimSettings(contact_breaking_threshold=bad)
+    s = SimSettings()
+    assert s.friction_erp == 0.005 and s.friction_anchor is True and s.contact_breaking_threshold == 0.005
     assert SimSettings(friction_erp=None).friction_erp is None

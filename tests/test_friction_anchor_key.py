@@ -1,6 +1,7 @@
 """Scenario key ``sim: {friction_anchor, friction_erp}`` (issue 10, docs/contact.md "Standing
-slip"): validated, PyBullet only, out of the canonical scenario at its defaults, reaches the
-backend's SimSettings, stated in the summary, and a campaign grid axis."""
+slip"): validated, PyBullet only, out of the canonical scenario at its defaults (anchors on for
+PyBullet: ``friction_anchor: false`` opts out), reaches the backend's SimSettings, stated in the
+summary, and a campaign grid axis."""
 
 from __future__ import annotations
 
@@ -51,20 +52,27 @@ def test_paper_robot_and_mujoco_override_reject_the_key():
     # --engine keeps working where the key holds its defaults, and keeps the key on pybullet
     assert with_engine(validate_scenario({**BASE, "sim": {}}), "mujoco").engine == "mujoco"
     assert with_engine(anchored, "pybullet").sim.friction_anchor is True
+    # MuJoCo has no anchors: "off" is what it does, accepted and the same case as no key
+    off = validate_scenario({**BASE, "sim": {"friction_anchor": False}})
+    assert with_engine(off, "mujoco").sim.friction_anchor is False
 
 
 def test_defaults_stay_out_of_the_canonical_scenario_and_case_id():
     from wholebody.campaign.case import canonical_scenario, case_id
 
-    for spelling in ({}, {"sim": {}}, {"sim": {"friction_anchor": False}}):
+    # anchors on is PyBullet's default: every spelling of it is the run without the key
+    for spelling in ({}, {"sim": {}}, {"sim": {"friction_anchor": True}}, {"sim": {"friction_anchor": None}}):
         canon = canonical_scenario({**BASE, **spelling})
         assert "sim" not in canon
         assert case_id(canon) == BASE_CASE_ID
-    on = canonical_scenario({**BASE, "sim": {"friction_anchor": True}})
-    assert on["sim"] == {"friction_anchor": True}
+    off = canonical_scenario({**BASE, "sim": {"friction_anchor": False}})
+    assert off["sim"] == {"friction_anchor": False}
     erp = canonical_scenario({**BASE, "sim": {"friction_anchor": True, "friction_erp": 0.01}})
-    assert erp["sim"] == {"friction_anchor": True, "friction_erp": 0.01}
-    assert len({BASE_CASE_ID, case_id(on), case_id(erp)}) == 3
+    assert erp["sim"] == {"friction_erp": 0.01}
+    assert len({BASE_CASE_ID, case_id(off), case_id(erp)}) == 3
+    mujoco = {**BASE, "engine": "mujoco"}
+    assert case_id(canonical_scenario({**mujoco, "sim": {"friction_anchor": False}})) == \
+        case_id(canonical_scenario(mujoco))
 
 
 def test_campaign_grid_axis_expands_into_the_case_id():
@@ -76,17 +84,18 @@ def test_campaign_grid_axis_expands_into_the_case_id():
                                             "controller": ["robust", "rigid"]}}))
     assert len(cases) == 4
     by = {(c.grid_dict["sim.friction_anchor"], c.grid_dict["controller"]): c for c in cases}
-    assert "sim" not in by[(False, "robust")].scenario
-    assert by[(False, "robust")].case_id == BASE_CASE_ID  # the off case is the run without the key
-    assert by[(True, "rigid")].scenario["sim"] == {"friction_anchor": True}
-    assert by[(True, "robust")].model().sim.friction_anchor is True
+    assert "sim" not in by[(True, "robust")].scenario
+    assert by[(True, "robust")].case_id == BASE_CASE_ID  # the default (on) case is the run without the key
+    assert by[(False, "rigid")].scenario["sim"] == {"friction_anchor": False}
+    assert by[(False, "robust")].model().sim.friction_anchor is False
     assert len({c.case_id for c in cases}) == 4
 
 
 @pytest.mark.physics
 def test_the_key_reaches_pybullet_and_stops_the_creep(tmp_path):
-    """1 s rigid quiet stand: default settings creep 19 um (> 5 um), the anchored run 0.17 um
-    (measured; asserted at least 20x smaller); the settings, summary JSON and verdict say which."""
+    """1 s rigid quiet stand: the opt-out (``friction_anchor: false``) creeps 19 um (> 5 um), the
+    default (anchored) run 0.17 um (measured; asserted at least 20x smaller); the settings,
+    summary JSON and verdict say which."""
     pytest.importorskip("pybullet")
     from wholebody.scenario.runner import run_scenario
     from wholebody.scenario.schema import validate_scenario
@@ -94,19 +103,21 @@ def test_the_key_reaches_pybullet_and_stops_the_creep(tmp_path):
 
     stand = {"robot": "talos", "controller": "rigid", "duration_s": 1.0}
     default = run_scenario(validate_scenario(stand))
-    anchored = run_scenario(validate_scenario({**stand, "sim": {"friction_anchor": True}}))
-    assert default.metadata["sim_settings"]["friction_anchor"] is False
-    assert anchored.metadata["sim_settings"]["friction_anchor"] is True
-    assert anchored.metadata["sim_settings"]["friction_erp"] == 0.005
+    off = run_scenario(validate_scenario({**stand, "sim": {"friction_anchor": False}}))
+    assert default.metadata["sim_settings"]["friction_anchor"] is True
+    assert default.metadata["sim_settings"]["friction_erp"] == 0.005
+    assert off.metadata["sim_settings"]["friction_anchor"] is False
     slip_default = default.summary["contact"]["max_slip_m"]
-    slip_anchored = anchored.summary["contact"]["max_slip_m"]
-    assert slip_default > 5e-6
-    assert slip_anchored < slip_default / 20.0
-    summary = json.loads(json.dumps(anchored.summary))
-    assert summary["sim"] == {"friction_anchor": True, "friction_erp": 0.005}
-    assert default.summary["sim"] == {"friction_anchor": False, "friction_erp": 0.005}
-    assert "PyBullet friction anchors on (frictionERP 0.005)" in format_summary(anchored.summary)
-    assert "PyBullet friction anchors off" in format_summary(default.summary)
+    slip_off = off.summary["contact"]["max_slip_m"]
+    assert slip_off > 5e-6
+    assert slip_default < slip_off / 20.0
+    summary = json.loads(json.dumps(default.summary))
+    assert summary["sim"] == {"friction_anchor": True, "friction_erp": 0.005, "contact_breaking_threshold": 0.005}
+    # the threshold is applied with the anchors only: the opt-out runs at PyBullet's
+    assert off.summary["sim"] == {"friction_anchor": False, "friction_erp": 0.005, "contact_breaking_threshold": None}
+    assert ("PyBullet friction anchors on (the default; frictionERP 0.005, contactBreakingThreshold 0.005)"
+            in format_summary(default.summary))
+    assert "PyBullet friction anchors off (opted out)" in format_summary(off.summary)
 
 
 def test_friction_erp_key_reaches_the_settings():
@@ -115,10 +126,19 @@ def test_friction_erp_key_reaches_the_settings():
     from wholebody.scenario.schema import validate_scenario
 
     run = TalosRun(validate_scenario({"robot": "talos", "controller": "rigid", "duration_s": 0.01,
-                                      "sim": {"friction_anchor": True, "friction_erp": 0.01}}))
+                                      "sim": {"friction_erp": 0.01}}))
     try:
         assert run.backend.settings.friction_anchor is True
         assert run.backend.settings.friction_erp == 0.01
+    finally:
+        run.close()
+    from wholebody.sim.backend import SimSettings
+
+    # the scenario's opt-out also wins over explicit settings (a script's --sim)
+    run = TalosRun(validate_scenario({"robot": "talos", "controller": "rigid", "duration_s": 0.01,
+                                      "sim": {"friction_anchor": False}}), sim_settings=SimSettings())
+    try:
+        assert run.backend.settings.friction_anchor is False
     finally:
         run.close()
 
@@ -146,4 +166,4 @@ def test_report_cross_engine_runs_an_anchored_scenario_on_mujoco_without_the_key
 
     options = report.ReportOptions(scenarios=("anchored",))
     report._cross_engine_section(_Page(), options, {"anchored": _Result()}, lambda msg: None, False)
-    assert [(s.engine, s.sim.friction_anchor) for s in ran] == [("mujoco", False)]
+    assert [(s.engine, s.sim.friction_anchor) for s in ran] == [("mujoco", None)]

@@ -284,8 +284,8 @@ class TalosRun:
         settings = replace(sim_settings or default_settings(scenario.engine, params.dt_s),
                            lateral_friction=scenario.ground.friction)
         # the scenario's sim keys (PyBullet only, the schema checks) override the settings where set
-        if scenario.sim.friction_anchor:
-            settings = replace(settings, friction_anchor=True)
+        if scenario.engine == "pybullet" and scenario.sim.friction_anchor is not None:
+            settings = replace(settings, friction_anchor=scenario.sim.friction_anchor)
         if scenario.sim.friction_erp is not None:
             settings = replace(settings, friction_erp=scenario.sim.friction_erp)
         self.settings = settings
@@ -495,11 +495,14 @@ def _contact_fields(ts: dict, run: "TalosRun", summary: dict) -> dict:
 
 def _sim_fields(settings: Any) -> dict | None:
     """Summary entry ``sim``: the PyBullet friction-anchor settings the run used (scenario key
-    ``sim``, or explicit ``SimSettings``); None for engines without them (MuJoCo)."""
+    ``sim``, or explicit ``SimSettings``); None for engines without them (MuJoCo). The contact
+    breaking threshold is the one applied (the backend sets it only with the anchors)."""
     if not hasattr(settings, "friction_anchor"):
         return None
     erp = settings.friction_erp
-    return {"friction_anchor": bool(settings.friction_anchor), "friction_erp": None if erp is None else float(erp)}
+    cbt = settings.contact_breaking_threshold if settings.friction_anchor else None
+    return {"friction_anchor": bool(settings.friction_anchor), "friction_erp": None if erp is None else float(erp),
+            "contact_breaking_threshold": None if cbt is None else float(cbt)}
 
 
 def _progress_bar(enabled: bool, total: int) -> Any:

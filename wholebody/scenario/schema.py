@@ -8,7 +8,7 @@ duration_s: 4.0
 seed: 0
 gait: {type: stand}          # or {type: walk, n_steps: 8, step_length_m: 0.1, step_duration_s: 0.8, ...}
 ground: {friction: 1.0}      # Coulomb friction of the feet on the floor (default 1.0)
-sim: {friction_anchor: false, friction_erp: 0.005}   # PyBullet friction anchors (engine pybullet only)
+sim: {friction_anchor: true, friction_erp: 0.005}    # PyBullet friction anchors (on by default; engine pybullet only)
 pushes:
   - {start_s: 1.0, duration_s: 0.1, force_n: [0, 110, 0], profile: rectangle}   # link: torso_2_link
   - {start_s: 1.0, axis: y, energy_gamma: 0.9, profile: worst_case}
@@ -121,15 +121,15 @@ class Ground(BaseModel):
 
 
 class Sim(BaseModel):
-    """``{friction_anchor: true, friction_erp: 0.005}``: PyBullet contact settings (engine
-    pybullet, robot talos). ``friction_anchor``: PyBullet ``frictionAnchor`` on the feet (off by
-    default; stops the standing creep, docs/contact.md "Standing slip"); ``friction_erp``: the
-    fraction of an anchored point's tangential drift corrected per step, in (0, 1] (default: the
-    backend's, 0.005; it acts only with the anchor)."""
+    """``{friction_anchor: false}``: PyBullet contact settings (engine pybullet, robot talos).
+    ``friction_anchor``: PyBullet ``frictionAnchor`` on the feet (default: the engine's, on for
+    PyBullet since it stops the standing creep, docs/contact.md "Standing slip"; ``false`` opts
+    out; MuJoCo has none); ``friction_erp``: the fraction of an anchored point's tangential drift
+    corrected per step, in (0, 1] (default: the backend's, 0.005; it acts only with the anchor)."""
 
     model_config = _CONFIG
 
-    friction_anchor: bool = False
+    friction_anchor: Optional[bool] = None
     friction_erp: Optional[float] = Field(default=None, gt=0.0, le=1.0)
 
     @field_validator("friction_erp", mode="before")
@@ -362,7 +362,8 @@ class Scenario(BaseModel):
         if self.sim != Sim():
             if self.robot == "paper":
                 raise ValueError("sim: robot paper is the LIPM alone (no physics); sim applies to robot talos")
-            if self.engine != "pybullet":
+            if self.engine != "pybullet" and (self.sim.friction_anchor or self.sim.friction_erp is not None):
+                # friction_anchor: false is what an engine without anchors does: accepted
                 key = "friction_anchor" if self.sim.friction_anchor else "friction_erp"
                 raise ValueError(f"sim.{key}: is PyBullet's (friction anchors); engine {self.engine} has "
                                  f"none (use engine pybullet or remove sim)")
@@ -471,8 +472,12 @@ def scenario_to_dict(scenario: Scenario) -> dict[str, Any]:
         data.pop("engine")
     if scenario.ground == Ground():
         data.pop("ground", None)  # likewise (issue 10)
-    if scenario.sim == Sim():
-        data.pop("sim", None)  # likewise (PyBullet friction anchors)
+    sim = data.get("sim")
+    if sim is not None:  # likewise (PyBullet friction anchors): the engine's own default is left out
+        if sim.get("friction_anchor") == (scenario.engine == "pybullet"):
+            sim.pop("friction_anchor")
+        if not sim:
+            data.pop("sim")
     return data
 
 

@@ -27,8 +27,9 @@ Fields (issue 3, kept by later stages):
 - ``contact`` (Talos runs, issue 10; the runner fills it): ``peak_friction_ratio``,
   ``peak_internal_force_n``, ``max_slip_m``, ``chatter_fraction``
   (:mod:`wholebody.sim.contact_metrics`) and the floor ``friction`` they hold for;
-- ``sim`` (Talos runs): ``{friction_anchor, friction_erp}``, the PyBullet friction-anchor
-  settings the run used (scenario key ``sim``; docs/contact.md "Standing slip"); null on MuJoCo;
+- ``sim`` (Talos runs): ``{friction_anchor, friction_erp, contact_breaking_threshold}``, the
+  PyBullet friction-anchor settings the run used (anchors on by default, the scenario key
+  ``sim: {friction_anchor: false}`` opts out; docs/contact.md "Standing slip"); null on MuJoCo;
 - ``realtime_factor`` = simulated time / wall time of the loop (the only field that differs
   between two identical runs).
 """
@@ -211,9 +212,10 @@ def format_summary(summary: dict) -> str:
                      f"slip {num(c['max_slip_m'], '.3f', 1e3)} mm, chatter {c['chatter_fraction']:.4f}")
     sim = summary.get("sim")
     if sim:
-        erp = sim["friction_erp"]
-        anchors = (f"on (frictionERP {'PyBullet default' if erp is None else format(erp, 'g')})"
-                   if sim["friction_anchor"] else "off")
+        erp, cbt = sim["friction_erp"], sim.get("contact_breaking_threshold")
+        anchors = (f"on (the default; frictionERP {'PyBullet default' if erp is None else format(erp, 'g')}, "
+                   f"contactBreakingThreshold {'PyBullet default' if cbt is None else format(cbt, 'g')})"
+                   if sim["friction_anchor"] else "off (opted out)")
         lines.append(f"  sim                  PyBullet friction anchors {anchors}")
     rtf = summary["realtime_factor"]
     lines.append(f"  real-time factor     {'n/a' if rtf is None else f'{rtf:.2f}'}")

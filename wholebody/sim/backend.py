@@ -7,11 +7,17 @@ URDF effort limits as motor forces. Contact-consistency settings (issue 10, meas
 docs/contact.md): ``globalCFM`` 1e-5 (on; without it the two feet squeeze each other with up to
 187 N standing still and stick-slip by 12 mm ZMP jumps); ``positionGain`` stays at PyBullet's
 0.1 (0.05 cures the 500 Hz chatter after a capture step but the walk reaches 1.59 sigma_y; the
-controller's ZMP low-pass cures it instead); ``frictionAnchor`` on the feet is available but off:
-with ``frictionERP`` 0.005 (the default of ``friction_erp``) it meets the quiet-standing targets
-(with CFM alone a standing foot creeps 12-22 um/s at zero tangential force and the rigid posture's
-squeeze ratchets up to 117 N in 30 s) but capture-step landings bounce more (chatter samples 36 ->
-52 over 12 capture steps); at PyBullet's frictionERP 0.2 the touch-downs bounce.
+controller's ZMP low-pass cures it instead); ``frictionAnchor`` on the feet (on by default, opt
+out with the scenario key ``sim: {friction_anchor: false}``) with ``frictionERP`` 0.005 and a
+``contactBreakingThreshold`` of 0.005 (applied with the anchor only) meets the quiet-standing
+targets (with CFM alone a standing foot creeps 12-22 um/s at zero tangential force and the rigid
+posture's squeeze ratchets up to 117 N in 30 s). The threshold bounds how stale an anchor can be:
+Bullet keeps a cached contact point unchanged while its impulse is inside the friction cone, also
+a point that carries no load (a foot approaching the floor, or momentarily unloaded in a landing
+bounce), so the foot moves away from its anchor and frictionERP pulls it back at the next load;
+at PyBullet's 0.02 (x ~0.16 m for the foot box: ~3.2 mm of drift) capture-step landings bounced
+more (52 vs 36 chatter samples over 12 capture steps), at 0.005 (~0.8 mm) they do not (37). At
+PyBullet's frictionERP 0.2 the touch-downs bounce.
 
 Floating-base conventions: PyBullet's base pose and velocity are those of the base link's
 INERTIAL frame (offset and, with ``URDF_USE_INERTIA_FROM_FILE``, rotated); pinocchio wants
@@ -64,7 +70,8 @@ class SimSettings:
             statically indeterminate leg-floor loop of double support into a determinate one
             (docs/contact.md).
         friction_anchor: PyBullet ``frictionAnchor`` on the feet (a contact point keeps its
-            anchor while it sticks instead of letting the foot creep). Set once at load: Bullet
+            anchor while it sticks instead of letting the foot creep; on by default, the scenario
+            key ``sim: {friction_anchor: false}`` opts out). Set once at load: Bullet
             keeps a sticking cached contact point as it is, so switching the anchor on at run time
             (``changeDynamics``) has no effect on a foot already on the floor, and rebuilding the
             foot's contact manifold to force it kicks the stance (measured, docs/contact.md).
@@ -75,6 +82,18 @@ class SimSettings:
             dt / frictionERP (~4 nm at 20 um/s), and an anchor displaced at an impact is pulled
             back over ~0.2 s instead of 5 ms (0.2 makes touch-downs bounce, 0.002 drags the walk's
             landed foot, 0.01-0.05 chatter more at capture-step landings).
+        contact_breaking_threshold: ``setPhysicsEngineParameter(contactBreakingThreshold=...)``,
+            applied only with ``friction_anchor`` (without it PyBullet's 0.02 is kept, so the
+            opt-out runs as before); None keeps PyBullet's. Bullet scales it by the shape's
+            angular motion disc (~0.16 m for the foot box): a cached contact point is dropped once
+            the two bodies' points have drifted apart tangentially, or separated, by more than
+            ~0.16 x this value. An anchor is kept unchanged while its impulse is inside the
+            friction cone, including at zero load (a foot approaching the floor or unloaded for a
+            few ms in a landing bounce), so the threshold bounds the anchor's stale offset that
+            frictionERP pulls back at the next load: 0.005 (~0.8 mm) keeps capture-step landings
+            as quiet as without anchors (37 vs 36 chatter samples over 12 capture steps; 52 at
+            0.02) and the walk's touch-down internal force at 71 N (126 N at 0.02, 64 N without
+            anchors); docs/contact.md "Standing slip".
     """
 
     dt_s: float = 0.001
@@ -85,8 +104,9 @@ class SimSettings:
     gravity_mps2: float = 9.81
     self_collision: bool = False
     global_cfm: float | None = 1e-5
-    friction_anchor: bool = False
+    friction_anchor: bool = True
     friction_erp: float | None = 0.005
+    contact_breaking_threshold: float | None = 0.005
 
     def __post_init__(self) -> None:
         from ..exceptions import ParameterError
@@ -97,6 +117,9 @@ class SimSettings:
             raise ParameterError("sim.global_cfm", f"must be in [0, 0.01), got {self.global_cfm!r}")
         if self.friction_erp is not None and not (0 < self.friction_erp <= 1):
             raise ParameterError("sim.friction_erp", f"must be in (0, 1], got {self.friction_erp!r}")
+        cbt = self.contact_breaking_threshold
+        if cbt is not None and not (0 < cbt <= 1 and math.isfinite(cbt)):
+            raise ParameterError("sim.contact_breaking_threshold", f"must be in (0, 1], got {cbt!r}")
 
 
 def _quat_to_matrix(x: float, y: float, z: float, w: float) -> np.ndarray:
@@ -144,6 +167,9 @@ class PyBulletBackend:
             p.setPhysicsEngineParameter(globalCFM=s.global_cfm, physicsClientId=cid)
         if s.friction_erp is not None:
             p.setPhysicsEngineParameter(frictionERP=s.friction_erp, physicsClientId=cid)
+        if s.friction_anchor and s.contact_breaking_threshold is not None:
+            # before any contact manifold exists (a manifold keeps the threshold it was made with)
+            p.setPhysicsEngineParameter(contactBreakingThreshold=s.contact_breaking_threshold, physicsClientId=cid)
         p.setGravity(0.0, 0.0, -s.gravity_mps2, physicsClientId=cid)
         plane_shape = p.createCollisionShape(p.GEOM_PLANE, physicsClientId=cid)
         self.plane = p.createMultiBody(0.0, plane_shape, physicsClientId=cid)
