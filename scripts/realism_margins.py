@@ -346,7 +346,11 @@ def store_provenance(rows: list[dict]) -> str:
     commits = sorted({(r.get("code_git_commit") or "?")[:12] for r in rows})
     times = sorted(str(r["finished_at_utc"])[:16] for r in rows if r.get("finished_at_utc") is not None)
     span = f", finished {times[0]}-{times[-1][11:]} UTC" if times else ""
-    return f"(engine {', '.join(engines)}; code {', '.join(commits)}{span}; {len(rows)} rows)"
+    pb = [r for r in rows if (r.get("engine") or "pybullet") == "pybullet"]
+    anchors = sorted({"not recorded (before the key)" if r.get("sim.friction_anchor") is None
+                      else ("on" if r["sim.friction_anchor"] else "off") for r in pb})
+    anchor = f"; PyBullet friction anchor {', '.join(anchors)}" if pb else ""
+    return f"(engine {', '.join(engines)}; code {', '.join(commits)}{span}{anchor}; {len(rows)} rows)"
 
 
 def _plot_engines(knob: str, curves: dict[str, list], png_dir: Path) -> Path:
@@ -367,7 +371,7 @@ def _plot_engines(knob: str, curves: dict[str, list], png_dir: Path) -> Path:
                 lo = [s[2][i][0] for s in red]
                 hi = [s[2][i][1] for s in red]
                 mid = [s[5][i] for s in red]
-                ax.errorbar(xs, mid, yerr=[[m - a for m, a in zip(mid, lo)], [b - m for m, b in zip(mid, hi)]],
+                ax.errorbar(xs, mid, yerr=[[max(0.0, m - a) for m, a in zip(mid, lo)], [max(0.0, b - m) for m, b in zip(mid, hi)]],
                             fmt=style, color=colors[name], capsize=3, label=f"{engine}, wc {name} (seed min-max)")
         else:
             xs = [v for v, *_ in curve]

@@ -213,3 +213,11 @@ def test_peak_split_on_a_synthetic_series():
     assert s["peak_abs_u_minus_mu_m"] == pytest.approx(0.04)
     assert s["hf_rms_after_m"] == pytest.approx(0.002 / np.sqrt(2), rel=0.05)  # sine RMS, the 20 Hz high-pass passes it
     assert s["hf_rms_push_m"] < 2e-4  # the bump is below 20 Hz
+
+
+def test_noise_seed_curve_plots_with_equal_seeds(rm, tmp_path):
+    # scale 0 draws nothing: three equal peaks, whose float mean may sit an ulp above their max
+    curve = {e: [((0.0, s), [0.1 + 0.2, 0.3], True, True) for s in range(3)] +
+             [((1.0, s), [0.85 + 0.01 * s, 0.86], True, True) for s in range(3)] for e in ("pybullet", "mujoco")}
+    out = rm._plot_engines("noise_seeds", curve, tmp_path)
+    assert out.name == "margin_noise_seeds_engines.png" and out.stat().st_size > 1000
