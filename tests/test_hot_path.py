@@ -237,3 +237,74 @@ def test_planned_support_changes_mark_every_change_of_the_polygon_key():
     assert changes.tolist() == expected
     assert 4 <= int(changes.sum()) < ref.n // 10  # the walk's contact phases (and each swing sample)
 
+
+
+def test_fast_init_builds_the_same_frozen_dataclass():
+    import dataclasses
+
+    from wholebody.control.fast_init import fast_init
+    from wholebody.control.interface import BodyTargets
+    from wholebody.control.inner_loop import InnerLoopOutput
+
+    @dataclasses.dataclass(frozen=True)
+    class Slow:
+        a: float
+        b: tuple
+        c: int = 3
+        d: object = None
+
+    Fast = fast_init(dataclasses.dataclass(frozen=True)(type("Fast", (), {"__annotations__": Slow.__annotations__,
+                                                                          "c": 3, "d": None})))
+    for args, kw in (((1.0, (2,)), {}), ((1.0,), {"b": (2,), "d": "x"}), ((), {"a": 0.5, "b": (), "c": 7})):
+        slow, fast = Slow(*args, **kw), Fast(*args, **kw)
+        assert dataclasses.astuple(slow) == dataclasses.astuple(fast)
+        assert fast == dataclasses.replace(fast) and repr(fast).split("(", 1)[1] == repr(slow).split("(", 1)[1]
+        with pytest.raises(dataclasses.FrozenInstanceError):
+            fast.a = 2.0
+    with pytest.raises(TypeError):
+        Fast(1.0)  # b is required, as in the generated __init__
+    # the per-step classes keep their defaults
+    out = InnerLoopOutput(np.zeros(2), np.zeros(2), np.zeros(2), np.zeros(2), True)
+    assert (out.guard_active, out.capturing, out.saturated) == (False, False, True)
+    t = BodyTargets(np.zeros(3), np.eye(4), np.eye(4), np.eye(3), np.zeros(2), np.zeros(2))
+    assert t.zmp_cmd_in_world_m is None and t.joint_positions is None
+
+    @dataclasses.dataclass
+    class WithPostInit:
+        a: float
+
+        def __post_init__(self):
+            pass
+
+    with pytest.raises(TypeError):
+        fast_init(WithPostInit)
+
+
+def test_mujoco_read_equals_the_per_element_code():
+    pytest.importorskip("mujoco")
+    from wholebody.body.model import load_robot_model
+    from wholebody.sim.engines import default_settings
+    from wholebody.sim.mujoco_backend import MuJoCoBackend
+
+    model = load_robot_model("talos")
+    b = MuJoCoBackend(model, model.half_sitting, default_settings("mujoco", 1e-3))
+    assert b._q_take is not None  # pinocchio's joints in one block: the fast path runs
+    rng = np.random.default_rng(8)
+    q, v = np.zeros(model.nq), np.zeros(model.nv)
+    for k in range(40):
+        if k == 20:  # a base orientation with w < 0 (MuJoCo's quaternion is free to be either sign)
+            b._qpos[3:7] *= -1.0
+        b._qvel[:] += rng.normal(0.0, 0.01, model.nv)
+        b.read(q, v)
+        qpos, qvel = b._qpos, b._qvel
+        p0, p1, p2, w, x, y, z = qpos[:7].tolist()
+        if w < 0.0:
+            w, x, y, z = -w, -x, -y, -z
+        q_ref, v_ref = np.zeros(model.nq), np.zeros(model.nv)
+        q_ref[:7] = (p0, p1, p2, x, y, z, w)
+        v_ref[:3] = b._root_xmat.T @ qvel[:3]
+        v_ref[3:6] = qvel[3:6]
+        q_ref[b.pin_q_indices] = qpos[b.mj_q_indices]
+        v_ref[b.pin_v_indices] = qvel[b.mj_v_indices]
+        assert np.array_equal(q, q_ref) and np.array_equal(v, v_ref)
+        b.step()

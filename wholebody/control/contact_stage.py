@@ -89,7 +89,8 @@ class ContactStage:
         self._rotate_soles = config.cop_admittance.cop_admittance_rad_per_m_s != 0.0
         self._cop_off = not self._rotate_soles
         self._force_difference_off = config.force_difference.force_difference_gain_mps_per_n == 0.0
-        self._plan_soles = not config.stance_anchor.stance_anchor and not self._rotate_soles
+        self._anchor_on = config.stance_anchor.stance_anchor
+        self._plan_soles = not self._anchor_on and not self._rotate_soles
         self._cache = ReferenceCache()
         self._liftoff_ref: Any = None
         self._liftoff: dict[str, np.ndarray] = {}
@@ -129,13 +130,14 @@ class ContactStage:
         """Advance the parts at sample ``k`` with the measured state and the inner loop's output
         (commanded ZMP and CoM): anchor, internal-force admittance, distribution, force
         difference, CoP admittance."""
-        self.stance_anchor.update(k, ref, state)
+        if self._anchor_on:  # (its update returns at once when the anchor is off)
+            self.stance_anchor.update(k, ref, state)
         self.foot_admittance.update(k, ref, state)
         kk = min(k, ref.n - 1)
-        double = bool(ref.in_contact["left"][kk] and ref.in_contact["right"][kk])
         dist = self._distribute(kk, ref, inner_output) if self.config.distribution.wrench_distribution else None
         if self._force_difference_off and self._cop_off:
             return  # both would return at once (gains 0, the default)
+        double = bool(ref.in_contact["left"][kk] and ref.in_contact["right"][kk])
         centres = {side: self._sole_centre(ref, side, k) for side in SIDES}
         self.force_difference.update(double, inner_output.zmp_cmd_in_world_m, centres, state,
                                      None if dist is None else dist.feet["left"].normal_force_n

@@ -68,11 +68,11 @@ class FootAdmittance:
         if cfg.internal_force_admittance_mps_per_n == 0.0:
             return
         kk = min(k, ref.n - 1)
-        planned = {s: bool(ref.in_contact[s][kk]) for s in SIDES}
+        planned_left, planned_right = bool(ref.in_contact["left"][kk]), bool(ref.in_contact["right"][kk])
         # on floats, element by element: the operations of the 2-vector code, without its cost
         fl0, fl1, fl2 = np.asarray(state.force_left_n, dtype=float)[:3].tolist()
         fr0, fr1, fr2 = np.asarray(state.force_right_n, dtype=float)[:3].tolist()
-        if planned["left"] and planned["right"] and fl2 > self._loaded_n and fr2 > self._loaded_n:
+        if planned_left and planned_right and fl2 > self._loaded_n and fr2 > self._loaded_n:
             total = fl2 + fr2
             gain = cfg.internal_force_admittance_mps_per_n * self.dt_s
             s0, s1 = gain * ((fr2 * fl0 - fl2 * fr0) / total), gain * ((fr2 * fl1 - fl2 * fr1) / total)
@@ -86,9 +86,10 @@ class FootAdmittance:
                     scale = limit / norm
                     o0, o1 = o0 * scale, o1 * scale
                 self._offset[side] = np.array((o0, o1))
-        for side in SIDES:
-            if not planned[side]:
-                self._offset[side] *= self._decay
+        if not planned_left:
+            self._offset["left"] *= self._decay
+        if not planned_right:
+            self._offset["right"] *= self._decay
 
     def offset_m(self, side: str) -> np.ndarray:
         """Horizontal offset (2,) to add to the ``side`` sole target [m]."""

@@ -40,6 +40,7 @@ import numpy as np
 
 from ..exceptions import ParameterError
 from ..gait import support_region as polygon
+from .fast_init import fast_init
 
 
 GUARDS = ("none", "stiffen", "freeze", "return")
@@ -96,6 +97,7 @@ class InnerLoopGains:
                                                      f"got {self.capture_margin_m!r}")
 
 
+@fast_init  # built every step: one dict update instead of a setattr per field
 @dataclass(frozen=True)
 class InnerLoopOutput:
     """One step of the inner loop.

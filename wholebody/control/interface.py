@@ -19,6 +19,7 @@ from typing import Any, Mapping, Protocol, runtime_checkable
 import numpy as np
 
 from ..params import RobotParams
+from .fast_init import fast_init
 
 
 @dataclass(frozen=True)
@@ -62,6 +63,7 @@ class ControllerContext:
     actuator_lag_s: float | None = None
 
 
+@fast_init  # built every step: one dict update instead of a setattr per field
 @dataclass(frozen=True)
 class MeasuredState:
     """Sensor state at ``time_s`` (after the physics step), world frame.
@@ -100,6 +102,7 @@ class MeasuredState:
     cop_right_in_world_m: np.ndarray | None = None
 
 
+@fast_init  # built every step: one dict update instead of a setattr per field
 @dataclass(frozen=True)
 class BodyTargets:
     """What the controller asks of the body for the next step.

@@ -20,6 +20,7 @@ no turning).
 from __future__ import annotations
 
 from dataclasses import dataclass
+from functools import cached_property
 from typing import Any
 
 import numpy as np
@@ -63,15 +64,16 @@ class WalkingReference:
     is_walking: bool
     plan: FootstepPlan | None = None
 
-    @property
+    @cached_property
     def n(self) -> int:
+        """Number of samples N (read many times per step: computed once per reference)."""
         return int(self.zmp_m.shape[0])
 
     def sole_pose(self, side: str, k: int) -> np.ndarray:
         """4x4 target pose of the ``side`` sole at sample k."""
         T = _EYE4.copy()  # np.eye(4) costs ~1.5 us; a copy of one 0.4 us
         T[:3, :3] = self.sole_rotation[side]
-        T[:3, 3] = self.sole_position_m[side][min(k, self.zmp_m.shape[0] - 1)]
+        T[:3, 3] = self.sole_position_m[side][min(k, self.n - 1)]
         return T
 
     def sole_pose_shifted(self, side: str, k: int, dx_m: float, dy_m: float, dz_m: float) -> np.ndarray:
@@ -79,7 +81,7 @@ class WalkingReference:
         ``T[:2, 3] += (dx, dy); T[2, 3] += dz`` on floats (the controller's per-step sole targets)."""
         T = _EYE4.copy()
         T[:3, :3] = self.sole_rotation[side]
-        x, y, z = self.sole_position_m[side][min(k, self.zmp_m.shape[0] - 1)].tolist()
+        x, y, z = self.sole_position_m[side][min(k, self.n - 1)].tolist()
         T[:3, 3] = (x + dx_m, y + dy_m, z + dz_m)
         return T
 

@@ -420,8 +420,12 @@ class TalosRun:
         zmp_cmd = targets.zmp_cmd_in_world_m
         sl, sr = m.sole_in_world["left"], m.sole_in_world["right"]
         tilt, lift = m.foot_tilt_rad, m.foot_lift_m
-        # one row in the order of PACKED_CHANNELS (the values the per-channel writes stored)
-        row = [m.time_s, *m.q_pin.tolist(), *np.asarray(targets.com_ref_in_world_m)[:2].tolist(),
+        # one row in the order of PACKED_CHANNELS (the values the per-channel writes stored): the
+        # time, the configuration (a numpy copy), then the rest as one list
+        packed, q_end = self._packed, 1 + len(m.q_pin)
+        packed[k, 0] = m.time_s
+        packed[k, 1:q_end] = m.q_pin
+        row = [*np.asarray(targets.com_ref_in_world_m)[:2].tolist(),
                *np.asarray(targets.com_in_world_m).tolist(), *m.com_in_world_m.tolist(),
                *m.com_vel_in_world_mps.tolist(), *np.asarray(targets.zmp_ref_in_world_m).tolist(),
                *((math.nan, math.nan) if zmp_cmd is None else np.asarray(zmp_cmd).tolist()),
@@ -429,7 +433,7 @@ class TalosRun:
                *m.force_in_world_n["right"], sl[0, 3], sl[1, 3], sl[2, 3], sr[0, 3], sr[1, 3], sr[2, 3],
                *m.cop_in_world_m["left"], *m.cop_in_world_m["right"], m.support_margin_m,
                tilt["left"], tilt["right"], lift["left"], lift["right"], m.trunk_tilt_rad]
-        self._packed[k] = row
+        packed[k, q_end:] = row
         ts["contact_left"][k] = m.contact["left"]
         ts["contact_right"][k] = m.contact["right"]
         poly = m.support_polygon_m

@@ -12,6 +12,7 @@ from typing import TYPE_CHECKING
 
 import numpy as np
 
+from ..control.fast_init import fast_init
 from .support import signed_margin, support_polygon
 from .zmp import combine_cops, cop_from_wrench
 
@@ -28,6 +29,7 @@ POLYGON_REUSE_TOLERANCE_M = 1e-6
 """The support polygon is recomputed only when a foot corner moved more than this."""
 
 
+@fast_init  # built every step: one dict update instead of a setattr per field
 @dataclass
 class Measurement:
     """What the sensors give at one instant (world frame unless stated)."""

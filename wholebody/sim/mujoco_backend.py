@@ -113,6 +113,11 @@ class MuJoCoBackend:
         self._pin_q_slice = slice(int(self.pin_q_indices[0]), int(self.pin_q_indices[-1]) + 1) if contiguous else None
         self._pin_v_slice = slice(int(self.pin_v_indices[0]), int(self.pin_v_indices[-1]) + 1) if contiguous else None
         self._object_acceleration = mujoco.mj_objectAcceleration
+        # pinocchio's whole q (base xyz, quaternion xyzw from MuJoCo's wxyz, joints) and v[3:]
+        # (angular, joints) in one take each when pinocchio holds the joints in one block after the base
+        whole = (self._pin_q_slice == slice(7, self.model.nq) and self._pin_v_slice == slice(6, self.model.nv))
+        self._q_take = np.concatenate([[0, 1, 2, 4, 5, 6, 3], self.mj_q_indices]) if whole else None
+        self._v_take = np.concatenate([[3, 4, 5], self.mj_v_indices]) if whole else None
         self._contact_force = mujoco.mj_contactForce
         self._obj_body = int(mujoco.mjtObj.mjOBJ_BODY)
         self._elliptic = int(m.opt.cone) == int(mujoco.mjtCone.mjCONE_ELLIPTIC)
@@ -209,6 +214,13 @@ class MuJoCoBackend:
     def read(self, q_out: np.ndarray, v_out: np.ndarray) -> None:
         """Write the pinocchio configuration and velocity (root frame, local velocities)."""
         qpos, qvel = self._qpos, self._qvel
+        if self._q_take is not None:  # the same values as below, two takes instead of five writes
+            qpos.take(self._q_take, out=q_out, mode="clip")  # valid indices: clip = raise, unbuffered
+            if q_out[6] < 0.0:
+                np.negative(q_out[3:7], out=q_out[3:7])
+            v_out[:3] = self._root_xmat.T @ qvel[:3]
+            qvel.take(self._v_take, out=v_out[3:], mode="clip")
+            return
         p0, p1, p2, w, x, y, z = qpos[:7].tolist()
         if w < 0.0:
             w, x, y, z = -w, -x, -y, -z
