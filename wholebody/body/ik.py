@@ -77,6 +77,7 @@ class WholeBodyIK:
         self._pin_q_index = np.array([model.q_index[n] for n in model.joint_names])
         # PlaCo orders the joints like pinocchio here: the exchange is then a plain copy
         self._same_order = bool(np.array_equal(self._placo_q_index, self._pin_q_index))
+        self._nq = model.nq
         # True while PlaCo's kinematics are those of its current state (set_configuration and
         # solve end with update_kinematics): solve then skips its first, identical, update
         self._kinematics_current = False
@@ -110,8 +111,8 @@ class WholeBodyIK:
 
     def configuration(self) -> np.ndarray:
         """PlaCo's current state as a pinocchio configuration."""
-        qp = np.array(self.robot.state.q, dtype=float)
-        if self._same_order and len(qp) == self.model.nq:
+        qp = np.array(self.robot.state.q, dtype=float)  # a copy: state.q is a view of PlaCo's state
+        if self._same_order and len(qp) == self._nq:
             return qp
         out = np.empty(self.model.nq)
         out[:7] = qp[:7]

@@ -224,9 +224,11 @@ class TrackingController:
         inner, contact = self._inner, self.contact
         if inner is None:
             raise ParameterError("controller", "reset() must be called before step()")
-        ref = self._reference
+        ref, bias = self._reference, self.com_bias
         k = min(int(round(state.time_s / self.dt_s)), ref.n - 1)
-        c = self.com_bias.corrected(np.asarray(state.com_in_world_m, dtype=float))
+        c = np.asarray(state.com_in_world_m, dtype=float)
+        if bias.enabled:  # (corrected, commanded and update return their input / None when off)
+            c = bias.corrected(c)
         cd = np.asarray(state.com_vel_in_world_mps, dtype=float)
         planned = self._planned_support(ref, k)
         if self._step.capture_step and not ref.is_walking:
@@ -253,8 +255,10 @@ class TrackingController:
         except ParameterError:  # measured polygon degenerate (a foot tipping on an edge): use the plan
             out = inner.step(u_des, zmp, c, cd, planned)
         self.last = out
-        com_target = self.com_bias.commanded(out.com_cmd_in_world_m)
-        inner.shift_frame(self.com_bias.update(out.force_hat_in_world_n, cd))
+        com_target = out.com_cmd_in_world_m
+        if bias.enabled:
+            com_target = bias.commanded(com_target)
+            inner.shift_frame(bias.update(out.force_hat_in_world_n, cd))
         contact.update(k, ref, state, out)
         return self._targets(k, com_target, out.zmp_cmd_in_world_m)
 

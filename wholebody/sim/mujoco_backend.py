@@ -185,9 +185,7 @@ class MuJoCoBackend:
         f0, f1, f2 = np.asarray(force_in_world_n, dtype=float).tolist()
         x0, x1, x2 = self._xipos[b].tolist()
         p0, p1, p2 = np.asarray(point_in_world_m, dtype=float).tolist()
-        wrench = self._xfrc[b]
-        wrench[:3] += (f0, f1, f2)
-        wrench[3:] += _cross(p0 - x0, p1 - x1, p2 - x2, f0, f1, f2)
+        self._xfrc[b] += (f0, f1, f2, *_cross(p0 - x0, p1 - x1, p2 - x2, f0, f1, f2))  # force, torque
         self._pushed.add(b)
 
     def link_index_of(self, link: str) -> int:
@@ -206,7 +204,7 @@ class MuJoCoBackend:
             mujoco.mj_forward(m, d)
         if self._pushed:
             for b in self._pushed:
-                d.xfrc_applied[b] = 0.0
+                self._xfrc[b] = 0.0
             self._pushed.clear()
         self.step_count += 1
         self.time_s = self.step_count * self.settings.dt_s
