@@ -79,11 +79,19 @@ class WalkingReference:
     def sole_pose_shifted(self, side: str, k: int, dx_m: float, dy_m: float, dz_m: float) -> np.ndarray:
         """:meth:`sole_pose` with its translation shifted by (dx, dy, dz) [m], the additions of
         ``T[:2, 3] += (dx, dy); T[2, 3] += dz`` on floats (the controller's per-step sole targets)."""
-        T = _EYE4.copy()
-        T[:3, :3] = self.sole_rotation[side]
+        T = self._sole_frames[side].copy()  # the constant rotation and last row (as sole_pose sets them)
         x, y, z = self.sole_position_m[side][min(k, self.n - 1)].tolist()
         T[:3, 3] = (x + dx_m, y + dy_m, z + dz_m)
         return T
+
+    @cached_property
+    def _sole_frames(self) -> dict:
+        frames = {}
+        for side, rotation in self.sole_rotation.items():
+            T = _EYE4.copy()
+            T[:3, :3] = rotation
+            frames[side] = T
+        return frames
 
     def trunk_rotation(self, k: int) -> np.ndarray:
         return self.trunk_rotation_in_world

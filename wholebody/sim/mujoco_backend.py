@@ -94,6 +94,7 @@ class MuJoCoBackend:
             for s, fb in self.foot_body.items():
                 if b == fb or m.body_parentid[b] == fb:
                     self._foot_side_of_geom[g] = s
+        self._foot_is_left = {g: s == "left" for g, s in self._foot_side_of_geom.items()}
         self._site = {s: mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_SITE, f"{s}_ankle_ft") for s in SIDES}
         self._force_adr = {s: m.sensor_adr[mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_SENSOR, f"{s}_ankle_force")]
                            for s in SIDES}
@@ -129,6 +130,8 @@ class MuJoCoBackend:
                               d.site_xpos[site], body, self._foot_mass[side], d.ximat[body].reshape(3, 3),
                               m.body_inertia[body][:, None].copy(), d.cvel[body][:3], d.xipos[body])
         self._inertia = {s: tuple(float(v) for v in m.body_inertia[self.foot_body[s]]) for s in SIDES}
+        self._ft_sensor = {s: (d.sensordata[self._force_adr[s]:self._force_adr[s] + 6]
+                               if self._torque_adr[s] == self._force_adr[s] + 3 else None) for s in SIDES}
 
     @property
     def actuator_lag_s(self) -> float:
@@ -301,47 +304,46 @@ class MuJoCoBackend:
         lz = lsx = lsy = lfx = lfy = lfz = 0.0
         rz = rsx = rsy = rfx = rfy = rfz = 0.0
         if d.ncon:
-            floor, sides = self.floor_geom, self._foot_side_of_geom
+            floor, left_of = self.floor_geom, self._foot_is_left
             con = d.contact
             efc = None
             if self._elliptic:  # see foot_contacts: efc_force at efc_address is mj_contactForce's copy
                 dims, adrs = con.dim.tolist(), con.efc_address.tolist()
                 if min(dims) == 3 and min(adrs) >= 0:
                     efc = d.efc_force.tolist()
+            if efc is None:
+                adrs = range(d.ncon)  # (the contact index for mj_contactForce)
             w, contact_force, m = self._wrench, self._contact_force, self.m
-            frames, positions = con.frame.tolist(), con.pos.tolist()
-            for i, (g1, g2) in enumerate(con.geom.tolist()):
+            for i, (g1, g2), a, (f00, f01, f02, f10, f11, f12, f20, f21, f22), (x, y, _) in zip(
+                    range(d.ncon), con.geom.tolist(), adrs, con.frame.tolist(), con.pos.tolist()):
                 if g1 == floor:
                     g, sign = g2, 1.0
                 elif g2 == floor:
                     g, sign = g1, -1.0
                 else:
                     continue
-                side = sides.get(g)
-                if side is None:
+                left = left_of.get(g)
+                if left is None:
                     continue
                 if efc is not None:
-                    a = adrs[i]
                     fn, t1, t2 = efc[a], efc[a + 1], efc[a + 2]
                 else:
                     contact_force(m, d, i, w)
                     fn, t1, t2 = w[:3].tolist()
-                fr = frames[i]
-                x, y, _ = positions[i]
-                if side == "left":
+                if left:
                     lz += fn
                     lsx += fn * x
                     lsy += fn * y
-                    lfx += sign * (fn * fr[0] + t1 * fr[3] + t2 * fr[6])
-                    lfy += sign * (fn * fr[1] + t1 * fr[4] + t2 * fr[7])
-                    lfz += sign * (fn * fr[2] + t1 * fr[5] + t2 * fr[8])
+                    lfx += sign * (fn * f00 + t1 * f10 + t2 * f20)
+                    lfy += sign * (fn * f01 + t1 * f11 + t2 * f21)
+                    lfz += sign * (fn * f02 + t1 * f12 + t2 * f22)
                 else:
                     rz += fn
                     rsx += fn * x
                     rsy += fn * y
-                    rfx += sign * (fn * fr[0] + t1 * fr[3] + t2 * fr[6])
-                    rfy += sign * (fn * fr[1] + t1 * fr[4] + t2 * fr[7])
-                    rfz += sign * (fn * fr[2] + t1 * fr[5] + t2 * fr[8])
+                    rfx += sign * (fn * f00 + t1 * f10 + t2 * f20)
+                    rfy += sign * (fn * f01 + t1 * f11 + t2 * f21)
+                    rfz += sign * (fn * f02 + t1 * f12 + t2 * f22)
         nan = math.nan
         return {"left": (0.0, nan, nan, (lfx, lfy, lfz)) if lz <= 0.0 else (lz, lsx / lz, lsy / lz, (lfx, lfy, lfz)),
                 "right": (0.0, nan, nan, (rfx, rfy, rfz)) if rz <= 0.0 else (rz, rsx / rz, rsy / rz, (rfx, rfy, rfz))}
@@ -378,8 +380,12 @@ class MuJoCoBackend:
         # last bits, <= 1e-12 N / N m, tests/test_hot_path.py); the F/T ZMP is recorded, never fed back
         R, force_s, torque_s, site_pos, body, mass, Ri, inertia_col, w, com = self._ft[side]
         (a00, a01, a02), (a10, a11, a12), (a20, a21, a22) = R.tolist()
-        F0, F1, F2 = force_s.tolist()
-        T0, T1, T2 = torque_s.tolist()
+        wrench_s = self._ft_sensor[side]
+        if wrench_s is not None:  # force then torque in one slice
+            F0, F1, F2, T0, T1, T2 = wrench_s.tolist()
+        else:
+            F0, F1, F2 = force_s.tolist()
+            T0, T1, T2 = torque_s.tolist()
         f0, f1, f2 = a00 * F0 + a01 * F1 + a02 * F2, a10 * F0 + a11 * F1 + a12 * F2, a20 * F0 + a21 * F1 + a22 * F2
         m0, m1, m2 = a00 * T0 + a01 * T1 + a02 * T2, a10 * T0 + a11 * T1 + a12 * T2, a20 * T0 + a21 * T1 + a22 * T2
         r0, r1, r2 = site_pos.tolist()
