@@ -73,7 +73,8 @@ def frequency_response(r: np.ndarray, u: np.ndarray, y: np.ndarray, t_s: np.ndar
     return {"P": Y / U, "U_over_R": U / R, "R": R, "U": U, "Y": Y}
 
 
-WALKS = {"0 ms": "walk_8_steps_lateral_push", "3 ms": "realism/oracle_3ms_walk_8_steps_lateral_push"}
+WALKS = {"0 ms": "walk_8_steps_lateral_push", "3 ms": "realism/oracle_3ms_walk_8_steps_lateral_push",
+         "nominal 3 ms": "realism/nominal_3ms_walk_8_steps_lateral_push"}
 """The walk with the lateral push, undelayed and with 3 ms of oracle sensing delay (docs/realism.md)."""
 
 
@@ -107,8 +108,10 @@ def push_timing_run(scenario: str, engine: str, push_start_s: float | None, dura
     for k in downs:
         clean[k:k + int(round(TRANSIENT_S / (t[1] - t[0])))] = False
     ey = ts["zmp_contacts_m"][:, 1] - ts["zmp_ref_m"][:, 1]
-    kp = int(np.argmax(np.abs(ey)))
-    return {"engine": engine, "push_start_s": float(push["start_s"]), "touchdown_s": float(t[td]) if td >= 0 else float("nan"),
+    kp = int(np.nanargmax(np.abs(ey)))
+    return {"median_peak_y_sigma": float(np.nanmax(np.abs(running_median(ey)))) / s["zmp"]["y"]["sigma_m"],
+            "min_margin_mm": 1e3 * float(np.nanmin(ts["support_margin_m"])),
+            "engine": engine, "push_start_s": float(push["start_s"]), "touchdown_s": float(t[td]) if td >= 0 else float("nan"),
             "fell": bool(s["fell"]), "peak_y_sigma": s["zmp"]["y"]["peak_error_m"] / s["zmp"]["y"]["sigma_m"],
             "peak_y_time_s": float(t[kp]),
             "cmd_rms_mm": 1e3 * np.sqrt(np.mean(d[pushed] ** 2, axis=0)),
@@ -121,15 +124,17 @@ TRANSIENT_S = 0.05
 
 def push_timing(engines: list[str], offsets_ms: list[float], walks: list[str]) -> None:
     print("| walk | engine | push start [s] | touchdown [s] | push start - touchdown [ms] | fell | peak y / sigma_y (at [s]) | "
+          "11 ms running median: peak y / sigma_y | min margin [mm] | "
           "cmd-vs-meas RMS during the push x / y [mm] | same without 50 ms after touchdown x / y [mm] |")
-    print("|---|---|---|---|---|---|---|---|---|")
+    print("|---|---|---|---|---|---|---|---|---|---|---|")
     for walk in walks:
         for engine in engines:
             for off in offsets_ms:
                 r = push_timing_run(WALKS[walk], engine, 3.7 + 1e-3 * off)
                 print(f"| {walk} | {engine} | {r['push_start_s']:.3f} | {r['touchdown_s']:.3f} | "
                       f"{1e3 * (r['push_start_s'] - r['touchdown_s']):+.0f} | {'yes' if r['fell'] else 'no'} | "
-                      f"{r['peak_y_sigma']:.3f} ({r['peak_y_time_s']:.3f}) | {r['cmd_rms_mm'][0]:.2f} / {r['cmd_rms_mm'][1]:.2f} | "
+                      f"{r['peak_y_sigma']:.3f} ({r['peak_y_time_s']:.3f}) | {r['median_peak_y_sigma']:.3f} | "
+                      f"{r['min_margin_mm']:.1f} | {r['cmd_rms_mm'][0]:.2f} / {r['cmd_rms_mm'][1]:.2f} | "
                       f"{r['cmd_rms_clean_mm'][0]:.2f} / {r['cmd_rms_clean_mm'][1]:.2f} |", flush=True)
 
 
@@ -153,17 +158,27 @@ def running_median(x: np.ndarray, width: int = MEDIAN_SAMPLES) -> np.ndarray:
     return median_filter(np.asarray(x, dtype=float), size=width, mode="nearest")
 
 
-def walk_events(scenario: str, engine: str) -> dict:
-    """The walk on one engine as written: the commanded-vs-measured RMS during the push per axis,
+def walk_events(scenario: str, engine: str, controller: str | None = None, sim_overrides: dict | None = None) -> dict:
+    """A library scenario (the walk; any with a push) on one engine as written (``controller``:
+    another controller; ``sim_overrides``: engine settings fields): the commanded-vs-measured RMS during the push per axis,
     its 3 largest samples (value, ms after the last touchdown before them) and the RMS without
     them; one-sample ZMP jumps (> :data:`JUMP_M`, either axis) over the run and within 0.3 s of the
     push start; the peak y error raw and of the :data:`MEDIAN_SAMPLES` running median; the min
     support margin and whether a jump lies within 3 samples of it."""
+    from dataclasses import replace
+
     from wholebody.scenario.loader import load_scenario
     from wholebody.scenario.runner import run_scenario
-    from wholebody.scenario.schema import with_engine
+    from wholebody.scenario.schema import scenario_to_dict, validate_scenario, with_engine
+    from wholebody.sim.engines import default_settings
 
-    result = run_scenario(with_engine(load_scenario(LIBRARY / f"{scenario}.yaml"), engine))
+    sc = with_engine(load_scenario(LIBRARY / f"{scenario}.yaml"), engine)
+    if controller is not None:
+        data = scenario_to_dict(sc)
+        data["controller"] = controller
+        sc = validate_scenario(data)
+    settings = replace(default_settings(engine, 0.001), **sim_overrides) if sim_overrides else None
+    result = run_scenario(sc, sim_settings=settings)
     ts, s = result.timeseries, result.summary
     t = ts["time_s"]
     pushed = np.any(ts["push_force_n"] != 0.0, axis=1)
@@ -185,10 +200,13 @@ def walk_events(scenario: str, engine: str) -> dict:
     ey = ts["zmp_contacts_m"][:, 1] - ts["zmp_ref_m"][:, 1]
     sig = s["zmp"]["y"]["sigma_m"]
     med = running_median(ey)
-    out["peak_y_sigma"] = float(np.max(np.abs(ey)) / sig)
-    out["peak_y_time_s"] = float(t[np.argmax(np.abs(ey))])
-    out["median_peak_y_sigma"] = float(np.max(np.abs(med)) / sig)
-    out["median_peak_y_time_s"] = float(t[np.argmax(np.abs(med))])
+    out["peak_y_sigma"] = float(np.nanmax(np.abs(ey)) / sig)
+    out["peak_y_time_s"] = float(t[np.nanargmax(np.abs(ey))])
+    out["median_peak_y_sigma"] = float(np.nanmax(np.abs(med)) / sig)
+    out["median_peak_y_time_s"] = float(t[np.nanargmax(np.abs(med))])
+    for a, name in enumerate("xy"):
+        dm = running_median(ts["zmp_contacts_m"][:, a])[idx] - ts["zmp_cmd_m"][idx, a]
+        out[f"median_cmd_rms_{name}_mm"] = 1e3 * float(np.sqrt(np.nanmean(dm ** 2)))
     km = int(np.nanargmin(ts["support_margin_m"]))
     out["min_margin_mm"] = 1e3 * float(ts["support_margin_m"][km])
     out["min_margin_time_s"] = float(t[km])
@@ -198,18 +216,20 @@ def walk_events(scenario: str, engine: str) -> dict:
     return out
 
 
-def walk_events_table(engines: list[str], walks: list[str]) -> None:
-    print("| walk | engine | cmd-vs-meas RMS during the push x / y [mm] | 3 largest samples x [mm] (ms after touchdown) | "
-          "RMS without them x / y [mm] | one-sample ZMP jumps > 10 mm: run / first 0.3 s of the push | "
+def walk_events_table(engines: list[str], walks: list[str], controller: str | None = None, variants: dict | None = None) -> None:
+    print("| scenario | engine | cmd-vs-meas RMS during the push x / y [mm] | 3 largest samples x [mm] (ms after touchdown) | "
+          "RMS without them x / y [mm] | 11 ms running median of the measured ZMP: RMS x / y [mm] | one-sample ZMP jumps > 10 mm: run / first 0.3 s of the push | "
           "peak y / sigma_y (at [s]) | 11 ms running median: peak y / sigma_y (at [s]) | min margin [mm] (at [s], at a jump) | "
           "running median: min margin [mm] |")
-    print("|---|---|---|---|---|---|---|---|---|---|")
+    print("|---|---|---|---|---|---|---|---|---|---|---|")
+    runs = [(e, "", None) for e in engines] + [("mujoco", f" ({n})", ov) for n, ov in (variants or {}).items()]
     for walk in walks:
-        for engine in engines:
-            r = walk_events(WALKS[walk], engine)
+        for engine, vname, ov in runs:
+            r = walk_events(WALKS.get(walk, walk), engine, controller, ov)
             top = ", ".join(f"{v:.1f} ({ms})" for v, ms in r["top3_x"])
-            print(f"| {walk} | {engine} | {r['cmd_rms_x_mm']:.2f} / {r['cmd_rms_y_mm']:.2f} | {top} | "
-                  f"{r['cmd_rms_x_without_top3_mm']:.2f} / {r['cmd_rms_y_without_top3_mm']:.2f} | {r['jumps_run']} / {r['jumps_push']} | "
+            print(f"| {walk}{'' if controller is None else ', ' + controller} | {engine}{vname} | {r['cmd_rms_x_mm']:.2f} / {r['cmd_rms_y_mm']:.2f} | {top} | "
+                  f"{r['cmd_rms_x_without_top3_mm']:.2f} / {r['cmd_rms_y_without_top3_mm']:.2f} | "
+                  f"{r['median_cmd_rms_x_mm']:.2f} / {r['median_cmd_rms_y_mm']:.2f} | {r['jumps_run']} / {r['jumps_push']} | "
                   f"{r['peak_y_sigma']:.3f} ({r['peak_y_time_s']:.3f}) | {r['median_peak_y_sigma']:.3f} ({r['median_peak_y_time_s']:.3f}) | "
                   f"{r['min_margin_mm']:.1f} ({r['min_margin_time_s']:.3f}, {'yes' if r['min_margin_at_jump'] else 'no'}) | "
                   f"{r['median_min_margin_mm']:.1f} |", flush=True)
@@ -354,9 +374,9 @@ def plant_response(engine: str, where: str, axis: int, walk: bool, duration_s: f
 
 def dither_table(engines: list[str], where: str, axes: list[int], walk: bool, args, variants: dict) -> None:
     what = "measured ZMP / commanded CoM [m/m], arg [deg]; measured CoM / commanded CoM" if where == "com" \
-        else "measured ZMP / commanded ZMP u, arg [deg]; measured CoM / u"
-    print(f"| engine | settings | axis | phase | f [Hz] | {what} | commanded / dither |")
-    print("|---|---|---|---|---|---|---|")
+        else "T = measured ZMP / commanded ZMP u, arg [deg]; measured CoM / u"
+    print(f"| engine | settings | axis | phase | f [Hz] | {what} | abs(1 - T) | commanded / dither |")
+    print("|---|---|---|---|---|---|---|---|")
     runs = [(e, "default", None) for e in engines] + [("mujoco", n, ov) for n, ov in variants.items()]
     for engine, vname, ov in runs:
         for axis in axes:
@@ -366,8 +386,108 @@ def dither_table(engines: list[str], where: str, axes: list[int], walk: bool, ar
                 for i, f in enumerate(r["freqs_hz"]):
                     pz, pc, ur = r["P_zmp"][i], r["P_com"][i], r["U_over_R"][i]
                     print(f"| {engine} | {vname} | {'xy'[axis]} | {phase} ({r['samples']}) | {f:g} | "
-                          f"{abs(pz):.3g}, {np.degrees(np.angle(pz)):.0f}; {abs(pc):.3g}, {np.degrees(np.angle(pc)):.0f} | "
-                          f"{abs(ur):.2f} |", flush=True)
+                          f"{abs(pz):.3g}, {np.degrees(np.angle(pz)):.1f}; {abs(pc):.3g}, {np.degrees(np.angle(pc)):.0f} | "
+                          f"{abs(1.0 - pz):.3g} | {abs(ur):.2f} |", flush=True)
+
+
+
+def force_step_run(engine: str, axis: int, force_n: float, start_s: float = 1.0, duration_s: float = 1.5,
+                   sim_overrides: dict | None = None) -> dict:
+    """Standing (robust, :data:`STAND`), a constant force ``force_n`` on ``axis`` from ``start_s`` on,
+    applied at the measured CoM on the base link as the runner applies a push (0: the baseline).
+    Returns the timeseries."""
+    from dataclasses import replace
+
+    from wholebody.scenario.loader import load_scenario_text
+    from wholebody.scenario.runner import TalosRun
+    from wholebody.sim.engines import default_settings
+
+    settings = replace(default_settings(engine, 0.001), **sim_overrides) if sim_overrides else None
+    run = TalosRun(load_scenario_text(STAND.format(engine=engine, duration_s=duration_s)), sim_settings=settings)
+    backend = run.backend
+    step = backend.step
+    f = np.zeros(3)
+    f[axis] = force_n
+    n = [0]
+
+    def pushed_step():
+        if force_n != 0.0 and n[0] * run.dt >= start_s - 1e-9:
+            backend.apply_force(f, run._com_prev, None)
+        n[0] += 1
+        step()
+
+    backend.step = pushed_step
+    try:
+        for k in range(run.n_steps):
+            if not run.step(k):
+                break
+        return run.result(0.0).timeseries
+    finally:
+        run.close()
+
+
+def unit_step_response(engine: str, axis: int, force_n: float = 10.0, start_s: float = 1.0,
+                       sim_overrides: dict | None = None) -> dict:
+    """Per newton of a force step at the CoM (``force_n`` against the unforced baseline, standing):
+    measured ZMP - commanded ZMP (``e``), measured ZMP (``p``), commanded ZMP (``u``) on ``axis``,
+    from the first sample the force acts (index 0) on."""
+    base = force_step_run(engine, axis, 0.0, start_s, sim_overrides=sim_overrides)
+    push = force_step_run(engine, axis, force_n, start_s, sim_overrides=sim_overrides)
+    k0 = int(round(start_s / (base["time_s"][1] - base["time_s"][0])))
+    out = {}
+    for name, key in (("p", "zmp_contacts_m"), ("u", "zmp_cmd_m")):
+        out[name] = (push[key][k0:, axis] - base[key][k0:, axis]) / force_n
+    out["e"] = out["p"] - out["u"]
+    return out
+
+
+def predict_rectangle(step_per_n: np.ndarray, force_n: float, samples: int) -> np.ndarray:
+    """Linear superposition: the response to a rectangle of ``force_n`` lasting ``samples`` from a
+    unit step response (index 0 = first pushed sample), over the pushed samples (the falling edge
+    acts only after them, so it is ``force_n`` times the step response there)."""
+    return force_n * np.asarray(step_per_n, dtype=float)[:samples]
+
+
+def rms_split(e: np.ndarray, onset_samples: int = 10) -> tuple[float, float, float]:
+    """RMS over all samples, the first ``onset_samples`` and the rest (m)."""
+    e = np.asarray(e, dtype=float)
+    r = lambda v: float(np.sqrt(np.mean(v ** 2)))  # noqa: E731
+    return r(e), r(e[:onset_samples]), r(e[onset_samples:])
+
+
+RECTANGLES = {"stand_push_x_rectangle": (0, 60.0), "stand_push_y_rectangle": (1, 80.0)}
+"""Library standing rectangles (0.1 s at 1.0 s, at the CoM): axis, force [N]."""
+
+
+def step_prediction_table(engines: list[str], variants: dict, force_n: float) -> None:
+    """The library rectangles' commanded-vs-measured error predicted from each engine's measured
+    unit step response (a ``force_n`` step; linear superposition) beside the run itself."""
+    from wholebody.scenario.loader import load_scenario
+    from wholebody.scenario.runner import run_scenario
+    from wholebody.scenario.schema import with_engine
+    from dataclasses import replace
+
+    from wholebody.sim.engines import default_settings
+
+    print(f"| scenario | engine | settings | step response per N: e at +1 / +10 / +50 / +99 ms [um/N] | "
+          "largest e after the first 5 ms [um/N] (at [ms]) | "
+          f"predicted from the {force_n:g} N step: RMS / first 10 ms / rest [mm] | run: RMS / first 10 ms / rest [mm] |")
+    print("|---|---|---|---|---|---|---|")
+    runs = [(e, "default", None) for e in engines] + [("mujoco", n, ov) for n, ov in variants.items()]
+    for name, (axis, amp) in RECTANGLES.items():
+        for engine, vname, ov in runs:
+            s = unit_step_response(engine, axis, force_n, sim_overrides=ov)
+            pred = predict_rectangle(s["e"], amp, 100)
+            settings = replace(default_settings(engine, 0.001), **ov) if ov else None
+            ts = run_scenario(with_engine(load_scenario(LIBRARY / f"{name}.yaml"), engine), sim_settings=settings).timeseries
+            pushed = np.any(ts["push_force_n"] != 0.0, axis=1)
+            e_run = ts["zmp_contacts_m"][pushed, axis] - ts["zmp_cmd_m"][pushed, axis]
+            a, b = rms_split(pred), rms_split(e_run)
+            pts = " / ".join(f"{1e6 * s['e'][k]:.2f}" for k in (0, 9, 49, 98))
+            late = s["e"][5:100]
+            kmax = 5 + int(np.argmax(np.abs(late)))
+            print(f"| {name} | {engine} | {vname} | {pts} | {1e6 * s['e'][kmax]:.2f} ({kmax + 1}) | {1e3 * a[0]:.3f} / {1e3 * a[1]:.3f} / {1e3 * a[2]:.3f} | "
+                  f"{1e3 * b[0]:.3f} / {1e3 * b[1]:.3f} / {1e3 * b[2]:.3f} |", flush=True)
 
 
 def main() -> None:
@@ -376,8 +496,12 @@ def main() -> None:
     ap.add_argument("--push-timing", action="store_true", help="the walk's push start moved (push_timing)")
     ap.add_argument("--offsets-ms", default="-40,-31,-20,-10,0,10,22,31,40",
                     help="push start offsets from the scenario's 3.7 s [ms] for --push-timing")
-    ap.add_argument("--walks", default="0 ms,3 ms", help="which walks for --push-timing (keys of WALKS)")
+    ap.add_argument("--walks", default="0 ms,3 ms",
+                    help="which walks (keys of WALKS) for --push-timing; for --walk-events also any library scenario name")
+    ap.add_argument("--controller", help="--walk-events: run this controller instead of the scenario's")
     ap.add_argument("--walk-events", action="store_true", help="the walks as written: CoP jumps, medians (walk_events)")
+    ap.add_argument("--step-prediction", type=float, metavar="N",
+                    help="the standing rectangles predicted from an N-newton force step's response")
     ap.add_argument("--dither", choices=("com", "zmp"), help="the plant response: dither on the commanded CoM or ZMP")
     ap.add_argument("--axes", default="x,y")
     ap.add_argument("--walk", action="store_true", help="during the walk (its push removed), per support phase")
@@ -392,7 +516,11 @@ def main() -> None:
     if args.push_timing:
         push_timing(engines, [float(v) for v in args.offsets_ms.split(",")], [w.strip() for w in args.walks.split(",")])
     if args.walk_events:
-        walk_events_table(engines, [w.strip() for w in args.walks.split(",")])
+        variants = {"kv 500": {"servo_damping_nms": 500.0}} if args.kv500 else {}
+        walk_events_table(engines, [w.strip() for w in args.walks.split(",")], args.controller, variants)
+    if args.step_prediction:
+        variants = {"kv 500": {"servo_damping_nms": 500.0}} if args.kv500 else {}
+        step_prediction_table(engines, variants, args.step_prediction)
     if args.dither:
         variants = {"kv 500": {"servo_damping_nms": 500.0}} if args.kv500 else {}
         dither_table(engines, args.dither, ["xy".index(a.strip()) for a in args.axes.split(",")], args.walk, args, variants)

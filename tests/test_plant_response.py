@@ -109,3 +109,20 @@ def test_one_sample_jumps_and_running_median_remove_a_rattle():
     assert list(mod.one_sample_jumps(z)) == [198, 201]
     assert abs(np.max(z) - 0.09) < 1e-3
     assert abs(np.max(mod.running_median(z)) - 0.05) < 5e-4
+
+
+def test_rectangle_predicted_from_a_step_response_of_a_linear_system():
+    """On a linear discrete system (a lightly damped 5.6 Hz mode, 1 ms) the response to an 80 N,
+    0.1 s rectangle over the pushed samples equals 80 x the unit step response (1e-12), and
+    rms_split splits its RMS into the first 10 samples and the rest consistently."""
+    mod = _module()
+    w, zeta = 2 * np.pi * 5.6, 0.2
+    sys_d = signal.cont2discrete(([w * w * 1e-5], [1.0, 2 * zeta * w, w * w]), DT)
+    b, a = np.ravel(sys_d[0]), sys_d[1]
+    n = 400
+    step = signal.lfilter(b, a, np.ones(n))
+    rect = signal.lfilter(b, a, np.where(np.arange(n) < 100, 80.0, 0.0))
+    pred = mod.predict_rectangle(step, 80.0, 100)
+    assert np.max(np.abs(pred - rect[:100])) < 1e-12
+    total, onset, rest = mod.rms_split(pred, 10)
+    assert abs(total ** 2 - (10 * onset ** 2 + 90 * rest ** 2) / 100) < 1e-15
