@@ -85,11 +85,12 @@ def _walk(options: dict):
 
 @pytest.mark.physics
 def test_the_delayed_walk_stops_ringing_and_keeps_the_bound():
-    # PyBullet, oracle, 3 ms, the first 2.2 s of the 8-step walk (two transfers): measured
-    # off: peak 0.722 / 0.911 sigma, ZMP error above ~50 Hz 5.75 / 4.19 mm RMS (the 70 Hz ringing);
-    # on (the defaults): 0.319 / 0.956 sigma, 1.66 / 1.66 mm
+    # PyBullet (friction anchors, main's default), oracle, 3 ms, the first 2.2 s of the 8-step walk
+    # (two transfers), measured: off: peak 0.602 / 0.743 sigma, ZMP error above ~50 Hz 4.01 / 3.03 mm
+    # RMS (the 70 Hz ringing); on (the defaults): 0.339 / 0.554 sigma, 1.66 / 1.76 mm.
+    # (Anchors off: off 0.722 / 0.911, 5.75 / 4.19 mm; on 0.319 / 0.956, 1.66 / 1.66 mm.)
     off_peak, off_ringing = _walk({"walk_plan_lead_s": 0.0, "walk_double_support_gain_scale": 1.0})
     on_peak, on_ringing = _walk({})
-    assert np.all(off_ringing > 3.5e-3) and off_peak[0] > 0.6
-    assert np.all(on_ringing < 2.5e-3)
+    assert np.all(off_ringing > 2.7e-3) and off_peak[0] > 0.55
+    assert np.all(on_ringing < 2.2e-3) and np.all(on_ringing < 0.7 * off_ringing)
     assert on_peak[0] < 0.45 and on_peak[1] < 1.0

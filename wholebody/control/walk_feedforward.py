@@ -7,11 +7,12 @@ cases, but the 8-step walk broke the peak <= sigma_y bound at 3 ms (1.36 sigma_y
 PyBullet). Measured on the walk's time series (docs/realism.md), two things the walk asks of the
 loop that standing does not:
 
-* **the planned ZMP transfers lag.** mu crosses 0.17 m between the feet in 0.2 s; without the
-  servo the measured ZMP lags the commanded one through the transfer (PyBullet ~10 mm, MuJoCo
-  ~20-40 mm low-passed at its start). The transfer is known in advance, so the plan's part of the
-  commanded CoM can be sent early without a measurement in the path (no delay margin spent):
-  the CoM target sent to the IK is the inner loop's c_cmd plus
+* **the measured ZMP follows the plan late.** mu crosses 0.17 m between the feet in 0.2 s;
+  against mu the measured ZMP in double support is best matched ~10 ms late in y (PyBullet;
+  MuJoCo ~18 ms), ~20 ms in x: the law (6) lags the plan and, without the servo, so does the
+  body. The transfer is known in advance, so the plan's part of the commanded CoM can be sent
+  early without a measurement in the path (no delay margin spent): the CoM target sent to the
+  IK is the inner loop's c_cmd plus
 
       phi(t + lead) - phi(t)        (phi: the planned CoM of (5), ``walk_plan_lead_s``)
 
@@ -19,11 +20,15 @@ loop that standing does not:
   the schedule applies to the whole commanded velocity (feedback included, where a larger lead
   oscillates, docs/realism.md). Alone it makes PyBullet worse (the second point);
 * **the loop rings in the walk's double support** (PyBullet): the ZMP error's content above
-  ~30 Hz is ~10x larger in double support than in single support (9.4 / 6.8 mm vs 0.6 / 0.4 mm
+  ~50 Hz is ~10x larger in double support than in single support (9.4 / 6.8 mm vs 0.6 / 0.4 mm
   RMS in x / y), at 69-70 Hz, the d = 3 oscillation frequency of the k_z integrator: the loop
   gain through two feet that share the load is higher than standing's. ``walk_double_support_gain_scale``
   multiplies the inner loop's k_z and k_zmp (as scheduled or given) while the plan has both
   feet down, during a walk only.
+
+What it does not fix: a touch-down that loads the landing foot at once (PyBullet, the first
+landing after the walk's push, ~330 N in 3 ms: docs/realism.md), over before the delayed loop
+can answer.
 
 Both act only on a walking reference and only with sensing delay (default: on from d >= 1 ms,
 lead 15 ms, scale 0.7; 0 and 1 turn them off); at d = 0 and for standing nothing changes.
@@ -40,8 +45,8 @@ import numpy as np
 from .options import check_lower_bounds
 
 DEFAULT_PLAN_LEAD_S = 0.015
-"""The plan lead with delay: 10 ms left one of five 3 ms walks above sigma_y, 15-20 ms none
-(PyBullet, oracle and nominal; docs/realism.md)."""
+"""The plan lead with delay: the one that held the 3 ms walks of both engines before PyBullet's
+friction anchor default (10 ms and 25 ms did not on every run; docs/realism.md)."""
 DEFAULT_DOUBLE_SUPPORT_GAIN_SCALE = 0.7
 """The double-support gain factor with delay (0.35 left the touch-down after the push 8 ms early,
 1.52 sigma_y; 0.5-0.7 held on PyBullet; MuJoCo's lag favours the larger: docs/realism.md)."""
