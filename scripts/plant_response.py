@@ -216,13 +216,15 @@ def walk_events(scenario: str, engine: str, controller: str | None = None, sim_o
     return out
 
 
-def walk_events_table(engines: list[str], walks: list[str], controller: str | None = None, variants: dict | None = None) -> None:
+def walk_events_table(engines: list[str], walks: list[str], controller: str | None = None, variants: dict | None = None,
+                      pybullet_variants: dict | None = None) -> None:
     print("| scenario | engine | cmd-vs-meas RMS during the push x / y [mm] | 3 largest samples x [mm] (ms after touchdown) | "
           "RMS without them x / y [mm] | 11 ms running median of the measured ZMP: RMS x / y [mm] | one-sample ZMP jumps > 10 mm: run / first 0.3 s of the push | "
           "peak y / sigma_y (at [s]) | 11 ms running median: peak y / sigma_y (at [s]) | min margin [mm] (at [s], at a jump) | "
           "running median: min margin [mm] |")
     print("|---|---|---|---|---|---|---|---|---|---|---|")
     runs = [(e, "", None) for e in engines] + [("mujoco", f" ({n})", ov) for n, ov in (variants or {}).items()]
+    runs += [("pybullet", f" ({n})", ov) for n, ov in (pybullet_variants or {}).items()]
     for walk in walks:
         for engine, vname, ov in runs:
             r = walk_events(WALKS.get(walk, walk), engine, controller, ov)
@@ -490,6 +492,48 @@ def step_prediction_table(engines: list[str], variants: dict, force_n: float) ->
                   f"{1e3 * b[0]:.3f} / {1e3 * b[1]:.3f} / {1e3 * b[2]:.3f} |", flush=True)
 
 
+
+def inside_check(engine: str, profile: str, direction_deg: float, magnitude: float) -> dict:
+    """The bisections' standing case (robust; a 0.1 s rectangle of ``magnitude`` N at 1.0 s, 3 s
+    run, or the worst case (16) of ``magnitude`` gamma(theta) from 0.3 s, 4 s run) on one engine:
+    the samples whose support margin is <= 0 (what fails "ZMP strictly inside"), how many of them
+    lie within 3 samples of a one-sample ZMP jump, the min margin, and the min margin of the
+    :data:`MEDIAN_SAMPLES` running median of the margin."""
+    from wholebody.scenario.runner import run_scenario
+    from wholebody.scenario.schema import validate_scenario
+
+    if profile == "worst_case":
+        push = {"start_s": 0.3, "profile": "worst_case", "direction_deg": float(direction_deg), "energy_gamma": float(magnitude)}
+        duration = 4.0
+    else:
+        a = np.radians(direction_deg)
+        push = {"start_s": 1.0, "duration_s": 0.1, "profile": profile,
+                "force_n": [float(magnitude * np.cos(a)), float(magnitude * np.sin(a)), 0.0]}
+        duration = 3.0
+    data = {"robot": "talos", "controller": "robust", "duration_s": duration, "gait": {"type": "stand"},
+            "pushes": [push], "engine": engine}
+    ts = run_scenario(validate_scenario(data)).timeseries
+    margin = ts["support_margin_m"]
+    jumps = np.union1d(one_sample_jumps(ts["zmp_contacts_m"][:, 0]), one_sample_jumps(ts["zmp_contacts_m"][:, 1]))
+    bad = np.flatnonzero(margin <= 0.0)
+    near = int(sum(np.any(np.abs(jumps - k) <= 3) for k in bad))
+    return {"bad": int(bad.size), "bad_at_jump": near, "jumps": int(jumps.size),
+            "min_margin_mm": 1e3 * float(np.nanmin(margin)), "median_min_margin_mm": 1e3 * float(np.nanmin(running_median(margin)))}
+
+
+def inside_table(engines: list[str], cases: list[str]) -> None:
+    print("| push | engine | samples with margin <= 0 (of them within 3 samples of a CoP jump) | one-sample ZMP jumps > 10 mm | "
+          "min margin [mm] | 11 ms running median: min margin [mm] |")
+    print("|---|---|---|---|---|---|")
+    for case in cases:
+        profile, direction, magnitude = case.split(":")
+        for engine in engines:
+            r = inside_check(engine, profile, float(direction), float(magnitude))
+            unit = "gamma" if profile == "worst_case" else "N"
+            print(f"| {profile} {direction} deg {magnitude} {unit} | {engine} | {r['bad']} ({r['bad_at_jump']}) | {r['jumps']} | "
+                  f"{r['min_margin_mm']:.1f} | {r['median_min_margin_mm']:.1f} |", flush=True)
+
+
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--engines", default="pybullet,mujoco")
@@ -502,6 +546,8 @@ def main() -> None:
     ap.add_argument("--walk-events", action="store_true", help="the walks as written: CoP jumps, medians (walk_events)")
     ap.add_argument("--step-prediction", type=float, metavar="N",
                     help="the standing rectangles predicted from an N-newton force step's response")
+    ap.add_argument("--inside-check", metavar="CASES",
+                    help="comma-separated profile:direction_deg:magnitude (rectangle: N, worst_case: gamma), e.g. rectangle:90:260")
     ap.add_argument("--dither", choices=("com", "zmp"), help="the plant response: dither on the commanded CoM or ZMP")
     ap.add_argument("--axes", default="x,y")
     ap.add_argument("--walk", action="store_true", help="during the walk (its push removed), per support phase")
@@ -511,13 +557,17 @@ def main() -> None:
     ap.add_argument("--amplitude-um", type=float, default=2.0, help="dither amplitude from 20 Hz [um]")
     ap.add_argument("--low-amplitude-um", type=float, default=10.0, help="dither amplitude below 20 Hz [um]")
     ap.add_argument("--kv500", action="store_true", help="also MuJoCo with kv 500 (kp 5e4)")
+    ap.add_argument("--no-anchor", action="store_true", help="--walk-events: also PyBullet with friction anchors off")
     args = ap.parse_args()
     engines = [e.strip() for e in args.engines.split(",")]
     if args.push_timing:
         push_timing(engines, [float(v) for v in args.offsets_ms.split(",")], [w.strip() for w in args.walks.split(",")])
     if args.walk_events:
         variants = {"kv 500": {"servo_damping_nms": 500.0}} if args.kv500 else {}
-        walk_events_table(engines, [w.strip() for w in args.walks.split(",")], args.controller, variants)
+        pb = {"friction_anchor false": {"friction_anchor": False}} if args.no_anchor else {}
+        walk_events_table(engines, [w.strip() for w in args.walks.split(",")], args.controller, variants, pb)
+    if args.inside_check:
+        inside_table(engines, [c.strip() for c in args.inside_check.split(",")])
     if args.step_prediction:
         variants = {"kv 500": {"servo_damping_nms": 500.0}} if args.kv500 else {}
         step_prediction_table(engines, variants, args.step_prediction)
