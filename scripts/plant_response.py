@@ -213,6 +213,14 @@ def walk_events(scenario: str, engine: str, controller: str | None = None, sim_o
     out["min_margin_at_jump"] = bool(np.any(np.abs(jumps - km) <= 3))
     mm = running_median(ts["support_margin_m"])
     out["median_min_margin_mm"] = 1e3 * float(np.nanmin(mm))
+    # the min margin split: the commanded ZMP's margin in the same polygon, minus measured - commanded
+    from wholebody.gait.support_region import signed_margin
+
+    poly = ts["support_polygon_m"][km]
+    poly = poly[np.isfinite(poly[:, 0])]
+    u = ts["zmp_cmd_m"][km]
+    out["cmd_margin_at_min_mm"] = 1e3 * float(signed_margin((float(u[0]), float(u[1])), poly)) \
+        if np.all(np.isfinite(u)) and len(poly) >= 3 else float("nan")
     return out
 
 
@@ -221,8 +229,8 @@ def walk_events_table(engines: list[str], walks: list[str], controller: str | No
     print("| scenario | engine | cmd-vs-meas RMS during the push x / y [mm] | 3 largest samples x [mm] (ms after touchdown) | "
           "RMS without them x / y [mm] | 11 ms running median of the measured ZMP: RMS x / y [mm] | one-sample ZMP jumps > 10 mm: run / first 0.3 s of the push | "
           "peak y / sigma_y (at [s]) | 11 ms running median: peak y / sigma_y (at [s]) | min margin [mm] (at [s], at a jump) | "
-          "running median: min margin [mm] |")
-    print("|---|---|---|---|---|---|---|---|---|---|---|")
+          "running median: min margin [mm] | commanded ZMP's margin at the min-margin sample [mm] |")
+    print("|---|---|---|---|---|---|---|---|---|---|---|---|")
     runs = [(e, "", None) for e in engines] + [("mujoco", f" ({n})", ov) for n, ov in (variants or {}).items()]
     runs += [("pybullet", f" ({n})", ov) for n, ov in (pybullet_variants or {}).items()]
     for walk in walks:
@@ -234,14 +242,14 @@ def walk_events_table(engines: list[str], walks: list[str], controller: str | No
                   f"{r['median_cmd_rms_x_mm']:.2f} / {r['median_cmd_rms_y_mm']:.2f} | {r['jumps_run']} / {r['jumps_push']} | "
                   f"{r['peak_y_sigma']:.3f} ({r['peak_y_time_s']:.3f}) | {r['median_peak_y_sigma']:.3f} ({r['median_peak_y_time_s']:.3f}) | "
                   f"{r['min_margin_mm']:.1f} ({r['min_margin_time_s']:.3f}, {'yes' if r['min_margin_at_jump'] else 'no'}) | "
-                  f"{r['median_min_margin_mm']:.1f} |", flush=True)
+                  f"{r['median_min_margin_mm']:.1f} | {r['cmd_margin_at_min_mm']:.1f} |", flush=True)
 
 
 FREQS_HZ = np.array([1.0, 2.0, 3.0, 5.0, 7.0, 10.0, 15.0, 22.0, 33.0, 47.0, 68.0, 100.0, 150.0, 220.0, 330.0, 470.0])
 """Dither frequencies (one multisine component each)."""
 STAND = """
 robot: talos
-controller: robust
+controller: {controller}
 engine: {engine}
 duration_s: {duration_s}
 gait: {{type: stand}}
@@ -283,7 +291,7 @@ def dithered_run(engine: str, where: str, axis: int, dither, walk: bool, duratio
         data["duration_s"] = float(duration_s)
         sc = with_engine(validate_scenario(data), engine)
     else:
-        sc = load_scenario_text(STAND.format(engine=engine, duration_s=duration_s))
+        sc = load_scenario_text(STAND.format(engine=engine, duration_s=duration_s, controller="robust"))
     settings = replace(default_settings(engine, 0.001), **sim_overrides) if sim_overrides else None
     run = TalosRun(sc, sim_settings=settings)
     dt = run.dt
@@ -394,8 +402,8 @@ def dither_table(engines: list[str], where: str, axes: list[int], walk: bool, ar
 
 
 def force_step_run(engine: str, axis: int, force_n: float, start_s: float = 1.0, duration_s: float = 1.5,
-                   sim_overrides: dict | None = None) -> dict:
-    """Standing (robust, :data:`STAND`), a constant force ``force_n`` on ``axis`` from ``start_s`` on,
+                   sim_overrides: dict | None = None, controller: str = "robust") -> dict:
+    """Standing (``controller``, :data:`STAND`), a constant force ``force_n`` on ``axis`` from ``start_s`` on,
     applied at the measured CoM on the base link as the runner applies a push (0: the baseline).
     Returns the timeseries."""
     from dataclasses import replace
@@ -405,7 +413,8 @@ def force_step_run(engine: str, axis: int, force_n: float, start_s: float = 1.0,
     from wholebody.sim.engines import default_settings
 
     settings = replace(default_settings(engine, 0.001), **sim_overrides) if sim_overrides else None
-    run = TalosRun(load_scenario_text(STAND.format(engine=engine, duration_s=duration_s)), sim_settings=settings)
+    run = TalosRun(load_scenario_text(STAND.format(engine=engine, duration_s=duration_s, controller=controller)),
+                   sim_settings=settings)
     backend = run.backend
     step = backend.step
     f = np.zeros(3)
@@ -443,11 +452,16 @@ def unit_step_response(engine: str, axis: int, force_n: float = 10.0, start_s: f
     return out
 
 
-def predict_rectangle(step_per_n: np.ndarray, force_n: float, samples: int) -> np.ndarray:
+def predict_rectangle(step_per_n: np.ndarray, force_n: float, samples: int, length: int | None = None) -> np.ndarray:
     """Linear superposition: the response to a rectangle of ``force_n`` lasting ``samples`` from a
-    unit step response (index 0 = first pushed sample), over the pushed samples (the falling edge
-    acts only after them, so it is ``force_n`` times the step response there)."""
-    return force_n * np.asarray(step_per_n, dtype=float)[:samples]
+    unit step response (index 0 = first pushed sample): force x (s(k) - s(k - samples)), over the
+    pushed samples (``length`` None) or the first ``length`` samples (the falling edge included)."""
+    s = np.asarray(step_per_n, dtype=float)
+    n = samples if length is None else int(length)
+    out = s[:n].copy()
+    if n > samples:
+        out[samples:] -= s[:n - samples]
+    return force_n * out
 
 
 def rms_split(e: np.ndarray, onset_samples: int = 10) -> tuple[float, float, float]:
@@ -534,6 +548,36 @@ def inside_table(engines: list[str], cases: list[str]) -> None:
                   f"{r['min_margin_mm']:.1f} | {r['median_min_margin_mm']:.1f} |", flush=True)
 
 
+
+def rigid_prediction_table(engines: list[str], force_n: float) -> None:
+    """The rigid posture (no feedback): its measured-ZMP answer to a ``force_n`` x step at the CoM,
+    and the compare scenario's 50 N x 0.1 s rectangle (at 2.5 s) predicted from it by superposition
+    (force x (s(t) - s(t - 0.1 s))) beside the compare scenario's rigid run: the peak ZMP
+    displacement toward the toe from the pre-push mean, its time, and the run's min margin."""
+    from wholebody.scenario.loader import load_scenario
+    from wholebody.scenario.runner import run_scenario
+    from wholebody.scenario.schema import scenario_to_dict, validate_scenario, with_engine
+
+    print(f"| engine | {force_n:g} N step: ZMP x at +10 / +50 / +100 / +300 ms [um/N] | predicted peak displacement [mm] (at [ms]) | "
+          "run: peak displacement [mm] (at [ms]) | run: min margin [mm] |")
+    print("|---|---|---|---|---|")
+    for engine in engines:
+        base = force_step_run(engine, 0, 0.0, 1.0, 1.8, controller="rigid")
+        push = force_step_run(engine, 0, force_n, 1.0, 1.8, controller="rigid")
+        k0 = 1000
+        step = (push["zmp_contacts_m"][k0:, 0] - base["zmp_contacts_m"][k0:, 0]) / force_n
+        pred = predict_rectangle(step, 50.0, 100, 400)
+        data = scenario_to_dict(load_scenario(LIBRARY / "compare_controllers.yaml"))
+        data["controller"] = "rigid"
+        ts = run_scenario(with_engine(validate_scenario(data), engine)).timeseries
+        z = ts["zmp_contacts_m"][:, 0]
+        disp = z[2500:2900] - np.mean(z[2400:2500])
+        kp, kr = int(np.argmax(pred)), int(np.argmax(disp))
+        pts = " / ".join(f"{1e6 * step[k]:.1f}" for k in (9, 49, 99, 299))
+        print(f"| {engine} | {pts} | {1e3 * pred[kp]:.2f} ({kp + 1}) | {1e3 * disp[kr]:.2f} ({kr + 1}) | "
+              f"{1e3 * float(np.nanmin(ts['support_margin_m'])):.1f} |", flush=True)
+
+
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--engines", default="pybullet,mujoco")
@@ -548,6 +592,8 @@ def main() -> None:
                     help="the standing rectangles predicted from an N-newton force step's response")
     ap.add_argument("--inside-check", metavar="CASES",
                     help="comma-separated profile:direction_deg:magnitude (rectangle: N, worst_case: gamma), e.g. rectangle:90:260")
+    ap.add_argument("--rigid-prediction", type=float, metavar="N",
+                    help="the rigid posture's x push of the compare scenario predicted from an N-newton step")
     ap.add_argument("--dither", choices=("com", "zmp"), help="the plant response: dither on the commanded CoM or ZMP")
     ap.add_argument("--axes", default="x,y")
     ap.add_argument("--walk", action="store_true", help="during the walk (its push removed), per support phase")
@@ -566,6 +612,8 @@ def main() -> None:
         variants = {"kv 500": {"servo_damping_nms": 500.0}} if args.kv500 else {}
         pb = {"friction_anchor false": {"friction_anchor": False}} if args.no_anchor else {}
         walk_events_table(engines, [w.strip() for w in args.walks.split(",")], args.controller, variants, pb)
+    if args.rigid_prediction:
+        rigid_prediction_table(engines, args.rigid_prediction)
     if args.inside_check:
         inside_table(engines, [c.strip() for c in args.inside_check.split(",")])
     if args.step_prediction:

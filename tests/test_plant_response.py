@@ -124,5 +124,7 @@ def test_rectangle_predicted_from_a_step_response_of_a_linear_system():
     rect = signal.lfilter(b, a, np.where(np.arange(n) < 100, 80.0, 0.0))
     pred = mod.predict_rectangle(step, 80.0, 100)
     assert np.max(np.abs(pred - rect[:100])) < 1e-12
+    # with the falling edge: the whole response, after the push too
+    assert np.max(np.abs(mod.predict_rectangle(step, 80.0, 100, 400) - rect)) < 1e-12
     total, onset, rest = mod.rms_split(pred, 10)
     assert abs(total ** 2 - (10 * onset ** 2 + 90 * rest ** 2) / 100) < 1e-15
