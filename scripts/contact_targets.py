@@ -55,7 +55,7 @@ def growth(ts: dict) -> str:
     use = np.hypot(fl[:, 0], fl[:, 1]) / fl[:, 2]
     ks = [int(round(c / (t[1] - t[0]))) - 1 for c in (1, 5, 10, 20, 30) if c <= t[-1] + 1e-9]
     cols = lambda a, fmt: " / ".join(format(a[k], fmt) for k in ks)  # noqa: E731
-    return (f"  at {' / '.join(f'{t[k] + t[1] - t[0]:g}' for k in ks)} s: internal {cols(fi, '.1f')} N, "
+    return (f"  at {' / '.join(f'{t[k]:g}' for k in ks)} s: internal {cols(fi, '.1f')} N, "
             f"ZMP error y {cols(err_y * 1e3, '.3f')} mm, left sole drift {cols(drift * 1e3, '.3f')} mm, "
             f"friction use left {cols(use, '.3f')}")
 

@@ -13,14 +13,17 @@ from wholebody.sim.backend import SimSettings
 from wholebody.sim.contact_metrics import contact_metrics, internal_force_n
 ctrl = sys.argv[1]; dur = float(sys.argv[2]); variants = sys.argv[3:]
 # the step-1 variants keep the settings they were measured with (frictionAnchor off, or on at
-# PyBullet's frictionERP 0.2); "default" is today's SimSettings (anchor on, frictionERP 0.005)
+# PyBullet's frictionERP 0.2 and contact breaking threshold); "default" is today's SimSettings
+# (anchor on, frictionERP 0.005, contact breaking threshold 0.005)
 V = {"default": {}, "old": dict(global_cfm=None, friction_anchor=False, position_gain=0.1),
      "pg05": dict(position_gain=0.05, global_cfm=None, friction_anchor=False),
      "cfm": dict(global_cfm=1e-5, friction_anchor=False),
      "pg05cfm": dict(position_gain=0.05, global_cfm=1e-5, friction_anchor=False),
-     "all": dict(position_gain=0.05, global_cfm=1e-5, friction_anchor=True, friction_erp=None),
-     "cfmfa": dict(global_cfm=1e-5, friction_anchor=True, friction_erp=None),
-     "all07": dict(position_gain=0.05, global_cfm=1e-5, friction_anchor=True, friction_erp=None, lateral_friction=0.7)}
+     "all": dict(position_gain=0.05, global_cfm=1e-5, friction_anchor=True, friction_erp=None,
+                 contact_breaking_threshold=None),
+     "cfmfa": dict(global_cfm=1e-5, friction_anchor=True, friction_erp=None, contact_breaking_threshold=None),
+     "all07": dict(position_gain=0.05, global_cfm=1e-5, friction_anchor=True, friction_erp=None,
+                   contact_breaking_threshold=None, lateral_friction=0.7)}
 for v in variants:
     sc = load_scenario_text(f"robot: talos\ncontroller: {ctrl}\nduration_s: {dur}\n")
     t0=time.time()
