@@ -12,19 +12,21 @@ of latency. The loop is the one scheduled for ``design`` ms (controller option
   design delay; scale_crit = the smallest scale that oscillates or leaves the polygon.
 
 Usage: python scripts/inner_loop_delay_margins.py --design 1,3,10 --extra 0,1,2,3,5 --scale 1 --axis x,y
+       python scripts/inner_loop_delay_margins.py --design 3 --extra 0,1,2 --axis x --options '{"force_lead_x_s2": 3e-5}'
        python scripts/inner_loop_delay_margins.py --design 3 --extra 0 --scale 1,1.5,2,3,4 --axis x,y
 """
 
 from __future__ import annotations
 
 import argparse
+import json
 from concurrent.futures import ProcessPoolExecutor
 
 import numpy as np
 
 
 def _run(args: tuple) -> tuple:
-    design, extra, scale, axis, force, plant = args
+    design, extra, scale, axis, force, plant, options = args
     from wholebody.scenario.runner import run_scenario
     from wholebody.scenario.schema import validate_scenario
 
@@ -33,7 +35,7 @@ def _run(args: tuple) -> tuple:
         "robot": "talos", "controller": "robust", "duration_s": 1.8,
         "pushes": [{"start_s": 0.3, "duration_s": 0.1, "force_n": f, "profile": "rectangle"}],
         "sensing": {"delay_ms": design + extra},
-        "controller_options": {"design_delay_ms": design, "schedule_gain_scale": scale}})
+        "controller_options": {"design_delay_ms": design, "schedule_gain_scale": scale, **options}})
     r = run_scenario(sc)
     s, ts = r.summary, r.timeseries
     i = 0 if axis == "x" else 1
@@ -51,8 +53,11 @@ def main() -> None:
     ap.add_argument("--axis", default="x,y")
     ap.add_argument("--force", type=float, default=100.0)
     ap.add_argument("--jobs", type=int, default=2)
+    ap.add_argument("--options", default="{}", help="further controller_options as JSON, e.g. "
+                                                    "'{\"force_lead_x_s2\": 3e-5}' (docs/realism.md)")
     a = ap.parse_args()
-    tasks = [(int(d), int(e), float(s), ax, a.force, None) for ax in a.axis.split(",") for d in a.design.split(",")
+    options = json.loads(a.options)
+    tasks = [(int(d), int(e), float(s), ax, a.force, None, options) for ax in a.axis.split(",") for d in a.design.split(",")
              for s in a.scale.split(",") for e in a.extra.split(",")]
     print("| axis | design delay [ms] | actual delay [ms] | gain scale | cmd-vs-meas RMS during push [mm] | "
           "late ZMP RMS [mm] | ZMP left support | fell | peak error / sigma |")

@@ -12,12 +12,13 @@ from wholebody.exceptions import ParameterError
 
 def _plant(model: ZmpForceModel, com_target_m: np.ndarray, force_n: np.ndarray) -> np.ndarray:
     """The ZMP the observer's model predicts, written out independently: the step responses
-    P0 rho^n (commanded CoM) and g0 + g1 n (force) convolved with the input steps, per axis."""
+    P0, P1 rho^(n-1) (commanded CoM) and g0 + g1 n (force) convolved with the input steps, per axis."""
     n = len(force_n)
     p = np.zeros((n, 2))
     lags = np.arange(n)
     for i in range(2):
-        own = model.own_gain_m_per_m[i] * model.own_decay_per_sample[i] ** lags
+        own = np.where(lags == 0, model.own_gain_m_per_m[i],
+                       model.own_next_m_per_m[i] * model.own_decay_per_sample[i] ** np.maximum(lags - 1, 0))
         push = model.force_jump_m_per_n[i] + model.force_slope_m_per_n[i] * lags
         d_ct = np.diff(com_target_m[:, i], prepend=com_target_m[0, i])
         d_f = np.diff(force_n[:, i], prepend=0.0)
@@ -72,7 +73,7 @@ def test_the_lead_is_off_by_default_and_validated():
 @pytest.mark.physics
 def test_the_force_lead_shortens_the_rectangle_error_under_3ms_of_delay():
     # oracle sensing, 3 ms, 100 N x rectangle at the CoM: 3.43 mm RMS cmd-vs-measured during the
-    # push with the delay schedule alone, 2.32 mm with the lead (docs/realism.md); 0.45 s runs
+    # push with the delay schedule alone, 2.27 mm with the lead (docs/realism.md); 0.45 s runs
     from wholebody.scenario.runner import run_scenario
     from wholebody.scenario.schema import validate_scenario
 
@@ -85,6 +86,6 @@ def test_the_force_lead_shortens_the_rectangle_error_under_3ms_of_delay():
         assert not r.fell
         return r.summary["zmp"]["x"]["commanded_vs_measured_rms_pushes_m"]
 
-    base, lead = rms({}), rms({"force_lead_x_s2": 3.5e-5})
+    base, lead = rms({}), rms({"force_lead_x_s2": 3e-5})
     assert base == pytest.approx(3.43e-3, abs=0.2e-3)
     assert lead < 2.6e-3 and lead < 0.8 * base

@@ -13,7 +13,8 @@ The observer: the measured ZMP minus the modelled effect of our own CoM targets 
 effect D; a push step f moves D by g0 f at once and by g1 f more every sample after (measured,
 PyBullet, 100 N at the CoM, docs/realism.md), so
 
-    own[k] = rho own[k-1] + P0 (c_t[k] - c_t[k-1])            (step response P0 rho^n of p to c_t)
+    own[k] = P0 dc[k] + w[k],  w[k] = rho w[k-1] + P1 dc[k-1],  dc[k] = c_t[k] - c_t[k-1]
+             (step response of p to c_t: P0, then P1 rho^(n-1))
     dD[k]  = (p_meas[k] - p_meas[k-1]) - (own[k-d] - own[k-d-1])
     f_z[k] = dD[k] / g0 + (1 - g1 / g0) f_z[k-1]              (inverse of D = (g0 + (g1 - g0) z^-1) / (1 - z^-1) f)
     f[k]   = f_z[k] + s[k],  s[k] = s[k-1] + a (f_hat[k] - f_z[k] - s[k-1])
@@ -25,7 +26,7 @@ a feedforward through the body's response: it needs no loop gain on the delayed 
 own-model error (the loop closes only through P - P0).
 
 The constants are PyBullet's (1 kHz, the contact settings of docs/contact.md), identified by a
-+-2 um dither on the commanded CoM (P0, rho) and the 100 N rectangle's onset (g0, g1), undelayed
++-2 um dither on the commanded CoM (P0, P1, rho) and the 100 N rectangle's onset (g0, g1), undelayed
 oracle; on another plant they are a model error (measured on MuJoCo in docs/realism.md).
 """
 
@@ -44,14 +45,16 @@ class ZmpForceModel:
     """The measured responses the observer inverts, per axis (x, y).
 
     Attributes:
-        own_gain_m_per_m: P0, the measured ZMP's immediate answer to a commanded-CoM step [m/m].
-        own_decay_per_sample: rho, the per-sample decay of that answer (step response P0 rho^n).
+        own_gain_m_per_m: P0, the measured ZMP's answer to a commanded-CoM step in its first sample [m/m].
+        own_next_m_per_m: P1, the answer one sample later [m/m].
+        own_decay_per_sample: rho, its per-sample decay after that (step response P0, P1 rho^(n-1)).
         force_jump_m_per_n: g0, the ZMP's jump in the sample a push force step starts [m/N].
         force_slope_m_per_n: g1, its growth every sample after, the commanded CoM held [m/N].
     """
 
     own_gain_m_per_m: tuple[float, float] = (-299.0, -329.0)
-    own_decay_per_sample: tuple[float, float] = (0.945, 0.939)
+    own_next_m_per_m: tuple[float, float] = (-277.0, -334.0)
+    own_decay_per_sample: tuple[float, float] = (0.953, 0.944)
     force_jump_m_per_n: tuple[float, float] = (41.2e-6, 30.9e-6)
     force_slope_m_per_n: tuple[float, float] = (28.6e-6, 36.0e-6)
 
@@ -66,6 +69,7 @@ class ZmpForceObserver:
                                  f"must be a finite positive number, got {crossover_hz!r}")
         self.delay_samples = int(delay_samples)
         self._p0 = np.array(model.own_gain_m_per_m, dtype=float)
+        self._p1 = np.array(model.own_next_m_per_m, dtype=float)
         self._rho = np.array(model.own_decay_per_sample, dtype=float)
         self._g0 = np.array(model.force_jump_m_per_n, dtype=float)
         self._pole = 1.0 - np.array(model.force_slope_m_per_n, dtype=float) / self._g0
@@ -75,6 +79,8 @@ class ZmpForceObserver:
     def reset(self) -> None:
         """Zero force, no history."""
         self._own = [np.zeros(2)] * (self.delay_samples + 2)  # own[k-d-1] .. own[k], newest last
+        self._w = np.zeros(2)
+        self._dc_prev = np.zeros(2)
         self._ct_prev: np.ndarray | None = None
         self._p_prev: np.ndarray | None = None
         self.f_z = np.zeros(2)
@@ -98,7 +104,9 @@ class ZmpForceObserver:
     def record(self, com_target_m: np.ndarray) -> None:
         """The CoM target (x, y) [m] sent for the next sample: its modelled effect on the ZMP."""
         ct = np.asarray(com_target_m, dtype=float)[:2]
-        step = np.zeros(2) if self._ct_prev is None else ct - self._ct_prev
+        dc = np.zeros(2) if self._ct_prev is None else ct - self._ct_prev
         self._ct_prev = ct.copy()
-        self._own.append(self._rho * self._own[-1] + self._p0 * step)
+        self._w = self._rho * self._w + self._p1 * self._dc_prev
+        self._dc_prev = dc
+        self._own.append(self._p0 * dc + self._w)
         self._own.pop(0)
