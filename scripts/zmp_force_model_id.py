@@ -10,7 +10,9 @@ Talos standing, robust controller, undelayed oracle sensing, ``--engine`` (defau
    s(n) of the ZMP to a target step; P0 = s(0), P1 = s(1), rho from s(1) .. s(10);
 2. the push's answer with the target held: a 100 N, 0.1 s rectangle at the CoM along each axis at
    0.3 s; D = measured ZMP minus the identified answer to the recorded targets; g0 = D(0) / f and
-   g1 = the mean growth per sample over the first 4 samples / f.
+   g1 = D(1) - D(0) over f (the first sample's growth; the growth speeds up slowly after it).
+   The fit's later taps are biased by the closed loop (the controller answers the ZMP), so only
+   s(0) .. s(10) are used, from a fit with many more taps.
 
 Usage: python scripts/zmp_force_model_id.py [--engine mujoco]
 """
@@ -81,7 +83,7 @@ def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--engine", default="pybullet")
     ap.add_argument("--dither", type=float, default=2e-6, help="dither amplitude [m]")
-    ap.add_argument("--taps", type=int, default=20)
+    ap.add_argument("--taps", type=int, default=80)
     a = ap.parse_args()
     dither = _run(a.engine, 1.6, None, a.dither)
     for i, axis in enumerate(("x", "y")):
@@ -97,10 +99,10 @@ def main() -> None:
         k0 = 300
         D = (ts["zmp_contacts_m"][:, i] - own_level) - (ts["zmp_contacts_m"][k0 - 1, i] - own_level[k0 - 1])
         g0 = float(D[k0]) / 100.0
-        g1 = float(np.mean(np.diff(D[k0:k0 + 5]))) / 100.0
+        g1 = float(D[k0 + 1] - D[k0]) / 100.0
         print(f"{a.engine} {axis}: P0 {p0:.1f} m/m, P1 {p1:.1f} m/m, rho {rho:.3f}, g0 {1e6 * g0:.1f} um/N, "
-              f"g1 {1e6 * g1:.1f} um/N per sample; step response s(0..{a.taps - 1}) "
-              f"{np.round(s, 0).tolist()}; D(0..5) per N [um] {np.round(1e4 * D[k0:k0 + 6], 1).tolist()}", flush=True)
+              f"g1 {1e6 * g1:.1f} um/N per sample; step response s(0..20) "
+              f"{np.round(s[:21], 0).tolist()}; D(0..5) per N [um] {np.round(1e4 * D[k0:k0 + 6], 1).tolist()}", flush=True)
 
 
 if __name__ == "__main__":

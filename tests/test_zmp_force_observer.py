@@ -89,3 +89,27 @@ def test_the_force_lead_shortens_the_rectangle_error_under_3ms_of_delay():
     base, lead = rms({}), rms({"force_lead_x_s2": 3e-5})
     assert base == pytest.approx(3.43e-3, abs=0.2e-3)
     assert lead < 2.6e-3 and lead < 0.8 * base
+
+
+def test_the_identification_recovers_a_known_step_response():
+    # scripts/zmp_force_model_id.py's least squares on a plant with a known answer to the CoM target
+    import importlib.util
+    from pathlib import Path
+
+    path = Path(__file__).resolve().parent.parent / "scripts" / "zmp_force_model_id.py"
+    spec = importlib.util.spec_from_file_location("zmp_force_model_id", path)
+    mod = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(mod)
+    n, taps = 1600, 30
+    rng = np.random.default_rng(2)
+    ct = np.zeros((n, 3))
+    ct[:, :2] = np.cumsum(2e-6 * np.sign(rng.standard_normal((n, 2))), axis=0)
+    lags = np.arange(taps)
+    s_true = np.stack([np.where(lags == 0, -299.0, -277.0 * 0.954 ** np.maximum(lags - 1, 0)),
+                       np.where(lags == 0, -329.0, -334.0 * 0.945 ** np.maximum(lags - 1, 0))])
+    p = np.zeros((n, 2))
+    for i in range(2):
+        p[:, i] = np.cumsum(np.convolve(np.diff(ct[:, i], prepend=0.0), np.diff(s_true[i], prepend=0.0))[:n])
+    ts = {"com_cmd_m": ct, "zmp_contacts_m": p}
+    for i in range(2):
+        np.testing.assert_allclose(mod.step_response(ts, i, taps), s_true[i], rtol=1e-6, atol=1e-6)
