@@ -12,12 +12,13 @@ from wholebody.exceptions import ParameterError
 
 def _plant(model: ZmpForceModel, com_target_m: np.ndarray, force_n: np.ndarray) -> np.ndarray:
     """The ZMP the observer's model predicts, written out independently: the step responses
-    P0 rho^n (commanded CoM) and g0 + g1 n (force) convolved with the input steps, per axis."""
+    P0, P1 rho^(n-1) (commanded CoM) and g0 + g1 n (force) convolved with the input steps, per axis."""
     n = len(force_n)
     p = np.zeros((n, 2))
     lags = np.arange(n)
     for i in range(2):
-        own = model.own_gain_m_per_m[i] * model.own_decay_per_sample[i] ** lags
+        own = np.where(lags == 0, model.own_gain_m_per_m[i],
+                       model.own_next_m_per_m[i] * model.own_decay_per_sample[i] ** np.maximum(lags - 1, 0))
         push = model.force_jump_m_per_n[i] + model.force_slope_m_per_n[i] * lags
         d_ct = np.diff(com_target_m[:, i], prepend=com_target_m[0, i])
         d_f = np.diff(force_n[:, i], prepend=0.0)
@@ -72,7 +73,7 @@ def test_the_lead_is_off_by_default_and_validated():
 @pytest.mark.physics
 def test_the_force_lead_shortens_the_rectangle_error_under_3ms_of_delay():
     # oracle sensing, 3 ms, 100 N x rectangle at the CoM: 3.43 mm RMS cmd-vs-measured during the
-    # push with the delay schedule alone, 2.32 mm with the lead (docs/realism.md); 0.45 s runs
+    # push with the delay schedule alone, 2.27 mm with the lead (docs/realism.md); 0.45 s runs
     from wholebody.scenario.runner import run_scenario
     from wholebody.scenario.schema import validate_scenario
 
@@ -85,6 +86,30 @@ def test_the_force_lead_shortens_the_rectangle_error_under_3ms_of_delay():
         assert not r.fell
         return r.summary["zmp"]["x"]["commanded_vs_measured_rms_pushes_m"]
 
-    base, lead = rms({}), rms({"force_lead_x_s2": 3.5e-5})
+    base, lead = rms({}), rms({"force_lead_x_s2": 3e-5})
     assert base == pytest.approx(3.43e-3, abs=0.2e-3)
     assert lead < 2.6e-3 and lead < 0.8 * base
+
+
+def test_the_identification_recovers_a_known_step_response():
+    # scripts/zmp_force_model_id.py's least squares on a plant with a known answer to the CoM target
+    import importlib.util
+    from pathlib import Path
+
+    path = Path(__file__).resolve().parent.parent / "scripts" / "zmp_force_model_id.py"
+    spec = importlib.util.spec_from_file_location("zmp_force_model_id", path)
+    mod = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(mod)
+    n, taps = 1600, 30
+    rng = np.random.default_rng(2)
+    ct = np.zeros((n, 3))
+    ct[:, :2] = np.cumsum(2e-6 * np.sign(rng.standard_normal((n, 2))), axis=0)
+    lags = np.arange(taps)
+    s_true = np.stack([np.where(lags == 0, -299.0, -277.0 * 0.954 ** np.maximum(lags - 1, 0)),
+                       np.where(lags == 0, -329.0, -334.0 * 0.945 ** np.maximum(lags - 1, 0))])
+    p = np.zeros((n, 2))
+    for i in range(2):
+        p[:, i] = np.cumsum(np.convolve(np.diff(ct[:, i], prepend=0.0), np.diff(s_true[i], prepend=0.0))[:n])
+    ts = {"com_cmd_m": ct, "zmp_contacts_m": p}
+    for i in range(2):
+        np.testing.assert_allclose(mod.step_response(ts, i, taps), s_true[i], rtol=1e-6, atol=1e-6)
