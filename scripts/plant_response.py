@@ -578,6 +578,53 @@ def rigid_prediction_table(engines: list[str], force_n: float) -> None:
               f"{1e3 * float(np.nanmin(ts['support_margin_m'])):.1f} |", flush=True)
 
 
+
+def command_cycle(u_m: np.ndarray, jump_m: float = JUMP_M) -> float:
+    """Fraction of samples where the command reverses by more than ``jump_m`` both into and out of
+    the sample (a period-2, i.e. 500 Hz at 1 ms, alternation)."""
+    du = np.diff(np.asarray(u_m, dtype=float))
+    rev = (du[:-1] * du[1:] < 0.0) & (np.abs(du[:-1]) > jump_m) & (np.abs(du[1:]) > jump_m)
+    return float(np.mean(rev)) if rev.size else 0.0
+
+
+def command_cycle_table(engines: list[str], controller: str, variants: dict) -> None:
+    """The compare scenario with ``controller`` per engine: on each axis the fraction of samples
+    where the commanded ZMP alternates at 500 Hz (:func:`command_cycle`), where it sits within 1 mm
+    of the inner loop's clamp (the support polygon shrunk by 10 mm), the first commanded samples,
+    and the measured ZMP's 11 ms running median just before the first push."""
+    from dataclasses import replace
+
+    from wholebody.gait.support_region import signed_margin
+    from wholebody.scenario.loader import load_scenario
+    from wholebody.scenario.runner import run_scenario
+    from wholebody.scenario.schema import scenario_to_dict, validate_scenario, with_engine
+    from wholebody.sim.engines import default_settings
+
+    print("| controller | engine | axis | 500 Hz alternation of u [fraction of samples] | u at the clamp [fraction] | "
+          "u, first 14 samples [mm] | measured ZMP before the push, running median [mm] | peak / sigma |")
+    print("|---|---|---|---|---|---|---|---|")
+    runs = [(e, "", None) for e in engines] + [("mujoco", f" ({n})", ov) for n, ov in variants.items()]
+    for engine, vname, ov in runs:
+        data = scenario_to_dict(with_engine(load_scenario(LIBRARY / "compare_controllers.yaml"), engine))
+        data["controller"] = controller
+        settings = replace(default_settings(engine, 0.001), **ov) if ov else None
+        result = run_scenario(validate_scenario(data), sim_settings=settings)
+        ts, summ = result.timeseries, result.summary
+        u = ts["zmp_cmd_m"]
+        ok = np.all(np.isfinite(u), axis=1)
+        clamp = []
+        for k in np.flatnonzero(ok):
+            poly = ts["support_polygon_m"][k]
+            poly = poly[np.isfinite(poly[:, 0])]
+            clamp.append(abs(signed_margin((float(u[k, 0]), float(u[k, 1])), poly) - 0.01) < 1e-3)
+        for a, name in enumerate("xy"):
+            first = " ".join(f"{1e3 * v:.0f}" for v in u[1:15, a])
+            before = 1e3 * float(running_median(ts["zmp_contacts_m"][:, a])[990])
+            z = summ["zmp"][name]
+            print(f"| {controller} | {engine}{vname} | {name} | {command_cycle(u[ok, a]):.3f} | {np.mean(clamp):.3f} | {first} | "
+                  f"{before:.1f} | {z['peak_error_m'] / z['sigma_m']:.3f} |", flush=True)
+
+
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--engines", default="pybullet,mujoco")
@@ -594,6 +641,7 @@ def main() -> None:
                     help="comma-separated profile:direction_deg:magnitude (rectangle: N, worst_case: gamma), e.g. rectangle:90:260")
     ap.add_argument("--rigid-prediction", type=float, metavar="N",
                     help="the rigid posture's x push of the compare scenario predicted from an N-newton step")
+    ap.add_argument("--command-cycle", metavar="CONTROLLER", help="the compare scenario: 500 Hz alternation of u, clamp")
     ap.add_argument("--dither", choices=("com", "zmp"), help="the plant response: dither on the commanded CoM or ZMP")
     ap.add_argument("--axes", default="x,y")
     ap.add_argument("--walk", action="store_true", help="during the walk (its push removed), per support phase")
@@ -612,6 +660,9 @@ def main() -> None:
         variants = {"kv 500": {"servo_damping_nms": 500.0}} if args.kv500 else {}
         pb = {"friction_anchor false": {"friction_anchor": False}} if args.no_anchor else {}
         walk_events_table(engines, [w.strip() for w in args.walks.split(",")], args.controller, variants, pb)
+    if args.command_cycle:
+        variants = {"kv 500": {"servo_damping_nms": 500.0}} if args.kv500 else {}
+        command_cycle_table(engines, args.command_cycle, variants)
     if args.rigid_prediction:
         rigid_prediction_table(engines, args.rigid_prediction)
     if args.inside_check:

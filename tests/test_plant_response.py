@@ -128,3 +128,12 @@ def test_rectangle_predicted_from_a_step_response_of_a_linear_system():
     assert np.max(np.abs(mod.predict_rectangle(step, 80.0, 100, 400) - rect)) < 1e-12
     total, onset, rest = mod.rms_split(pred, 10)
     assert abs(total ** 2 - (10 * onset ** 2 + 90 * rest ** 2) / 100) < 1e-15
+
+
+def test_command_cycle_counts_a_period_two_alternation():
+    """A command doubling and alternating each sample (an unstable loop at the Nyquist rate) then
+    held at +-140 mm by a clamp is all alternation; a smooth ramp is none."""
+    mod = _module()
+    u = np.clip(0.001 * (-2.0) ** np.arange(40), -0.14, 0.14)
+    assert mod.command_cycle(u[8:]) == 1.0
+    assert mod.command_cycle(np.linspace(0.0, 0.1, 50)) == 0.0
