@@ -251,7 +251,7 @@ class ZmpInnerLoop:
         ``yield_to_force=False`` drops f_hat from the commanded CoM dynamics (the robot then
         resists the push through the ground reaction, like the rigid posture).
         """
-        hull = self.shrunk_support(support_polygon_m)
+        hull = self.hull(support_polygon_m, self.gains.support_margin_m)  # shrunk_support
         u_des = np.asarray(zmp_des_m, dtype=float)[:2]
         u, saturated = polygon.clamp(u_des, hull)
         # the measured DCM xi = c + c_dot/omega0: the point the ZMP must reach to stop the CoM
@@ -303,9 +303,10 @@ class ZmpInnerLoop:
             v0, v1 = self.cd_cmd.tolist()
             u0, u1 = u.tolist()
             a0, a1 = w2 * (c0 - u0) + f0 / mass, w2 * (c1 - u1) + f1 / mass
-            if _finite2(p):  # no contact (both feet off the floor): LIPM alone
+            p0, p1 = p.tolist()
+            if math.isfinite(p0) and math.isfinite(p1):  # no contact (both feet off the floor): LIPM alone
                 um0, um1 = self._u_at_measurement(u).tolist()
-                e0, e1 = float(p[0]) - um0, float(p[1]) - um1
+                e0, e1 = p0 - um0, p1 - um1
                 kp0, kp1 = _pair(self.k_zmp)
                 kd0, kd1 = _pair(self.k_z)
                 a0, a1 = a0 + kp0 * w2 * e0, a1 + kp1 * w2 * e1

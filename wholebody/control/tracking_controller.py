@@ -238,6 +238,7 @@ class TrackingController:
         if bias.enabled:  # (corrected, commanded and update return their input / None when off)
             c = bias.corrected(c)
         cd = np.asarray(state.com_vel_in_world_mps, dtype=float)
+        (c0, c1), (cd0, cd1) = c[:2].tolist(), cd[:2].tolist()
         planned = self._planned_support(ref, k)
         if self._step.capture_step and not ref.is_walking:
             last = self.capture_steps[-1] if self.capture_steps else None
@@ -246,10 +247,9 @@ class TrackingController:
 
                 ref = self._reference = settle_at(ref, k, c[:2] + cd[:2] / self._omega0, self._omega0, self.dt_s)
             elif (last is None or k > last.touchdown_sample) and len(self.capture_steps) < self._step.capture_step_max:
-                stepped = self._maybe_step(k, c, cd, planned)
+                stepped = self._maybe_step(k, c, cd, planned, (c0, c1, cd0, cd1))
                 if stepped is not ref:
                     ref, planned = stepped, self._planned_support(stepped, k)
-        (c0, c1), (cd0, cd1) = c[:2].tolist(), cd[:2].tolist()
         (r0, r1), (rd0, rd1) = ref.com_m[k, :2].tolist(), ref.com_vel_mps[k, :2].tolist()
         mu0, mu1 = ref.zmp_m[k].tolist()
         # (6) with e = phi - x_hat per axis on floats (law.zmp_command's operations)
@@ -317,12 +317,14 @@ class TrackingController:
         ref = self._reference
         return None if ref is None else {side: ref.in_contact[side] for side in ("left", "right")}
 
-    def _maybe_step(self, k: int, c: np.ndarray, cd: np.ndarray, planned: np.ndarray):
+    def _maybe_step(self, k: int, c: np.ndarray, cd: np.ndarray, planned: np.ndarray,
+                    floats: tuple[float, float, float, float] | None = None):
         """Insert a capture step once the measured DCM is within ``capture_step_trigger_m`` of the
         front or back edge of the planned support polygon (the ankles alone cannot capture it);
         returns the (possibly new) reference."""
-        ref, opt = self._reference, self._step
-        (c0, c1), (cd0, cd1), w = c[:2].tolist(), cd[:2].tolist(), self._omega0
+        ref, opt, w = self._reference, self._step, self._omega0
+        # c[0], c[1], cd[0], cd[1] as floats (the caller's, when given)
+        c0, c1, cd0, cd1 = floats if floats is not None else (*c[:2].tolist(), *cd[:2].tolist())
         hull = self._inner.hull(planned)
         # xi = c + c_dot / omega0 on floats first (every standing step), as an array once it steps
         if support_region.signed_margin((c0 + cd0 / w, c1 + cd1 / w), hull) >= opt.capture_step_trigger_m:

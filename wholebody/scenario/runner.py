@@ -349,6 +349,7 @@ class TalosRun:
         self._stop_at: float | None = None
         self._last_polygon = None
         self._last_padded = None
+        self._com_offset_m = scenario.model_error.com_offset_m
 
     def step(self, k: int) -> bool:
         """Run loop iteration ``k``; False when the run should stop (after a fall)."""
@@ -372,8 +373,7 @@ class TalosRun:
                 from ..body.ik import WholeBodyIK
 
                 self.ik = WholeBodyIK(self.model, self.q_settled)
-            self.ik.set_targets(com_in_world_m=true_com_target(targets.com_in_world_m,
-                                                                 self.scenario.model_error.com_offset_m),
+            self.ik.set_targets(com_in_world_m=true_com_target(targets.com_in_world_m, self._com_offset_m),
                                 left_sole_in_world=targets.left_sole_in_world,
                                 right_sole_in_world=targets.right_sole_in_world,
                                 trunk_rotation_in_world=targets.trunk_rotation_in_world)
