@@ -22,7 +22,7 @@ def _reference(n: int = 100):
 def test_defaults_on_only_for_a_delayed_walk():
     cfg = WalkFeedforwardConfig()
     on = WalkFeedforward(cfg, delay_samples=3, is_walking=True, dt_s=1e-3)
-    assert on.lead_samples == round(DEFAULT_PLAN_LEAD_S / 1e-3) == 15
+    assert on.lead_samples == round(DEFAULT_PLAN_LEAD_S / 1e-3) == 20
     assert on.double_support_gain_scale == DEFAULT_DOUBLE_SUPPORT_GAIN_SCALE
     for delay, walking in ((0, True), (3, False), (0, False)):
         off = WalkFeedforward(cfg, delay_samples=delay, is_walking=walking, dt_s=1e-3)
@@ -36,8 +36,8 @@ def test_defaults_on_only_for_a_delayed_walk():
 def test_com_lead_is_the_planned_com_advanced():
     ref = _reference()
     ff = WalkFeedforward(WalkFeedforwardConfig(), delay_samples=3, is_walking=True, dt_s=1e-3)
-    np.testing.assert_allclose(ff.com_lead(ref, 10), ref.com_m[25] - ref.com_m[10], atol=1e-15)
-    np.testing.assert_allclose(ff.com_lead(ref, 10), [0.099 * 15 / 100, 0.0], rtol=1e-9)  # 15 ms of a 0.99 m/s ramp
+    np.testing.assert_allclose(ff.com_lead(ref, 10), ref.com_m[30] - ref.com_m[10], atol=1e-15)
+    np.testing.assert_allclose(ff.com_lead(ref, 10), [0.099 * 20 / 100, 0.0], rtol=1e-9)  # 20 ms of a 0.99 m/s ramp
     np.testing.assert_allclose(ff.com_lead(ref, 100), [0.0, 0.0], atol=1e-15)  # the end of the plan: no advance
 
 
@@ -87,8 +87,9 @@ def _walk(options: dict):
 def test_the_delayed_walk_stops_ringing_and_keeps_the_bound():
     # PyBullet (friction anchors, main's default), oracle, 3 ms, the first 2.2 s of the 8-step walk
     # (two transfers), measured: off: peak 0.602 / 0.743 sigma, ZMP error above ~50 Hz 4.01 / 3.03 mm
-    # RMS (the 70 Hz ringing); on (the defaults): 0.339 / 0.554 sigma, 1.66 / 1.76 mm.
-    # (Anchors off: off 0.722 / 0.911, 5.75 / 4.19 mm; on 0.319 / 0.956, 1.66 / 1.66 mm.)
+    # RMS (the 70 Hz ringing); on (the defaults, lead 20 ms): 0.287 / 0.922 sigma, 1.48 / 1.67 mm
+    # (lead 15 ms: 0.339 / 0.554, 1.66 / 1.76 mm; anchors off, lead 15: off 0.722 / 0.911, 5.75 / 4.19 mm,
+    # on 0.319 / 0.956, 1.66 / 1.66 mm).
     off_peak, off_ringing = _walk({"walk_plan_lead_s": 0.0, "walk_double_support_gain_scale": 1.0})
     on_peak, on_ringing = _walk({})
     assert np.all(off_ringing > 2.7e-3) and off_peak[0] > 0.55

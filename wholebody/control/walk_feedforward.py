@@ -31,7 +31,7 @@ landing after the walk's push, ~330 N in 3 ms: docs/realism.md), over before the
 can answer.
 
 Both act only on a walking reference and only with sensing delay (default: on from d >= 1 ms,
-lead 15 ms, scale 0.7; 0 and 1 turn them off); at d = 0 and for standing nothing changes.
+lead 20 ms, scale 0.7; 0 and 1 turn them off); at d = 0 and for standing nothing changes.
 Pure numpy.
 """
 
@@ -44,9 +44,10 @@ import numpy as np
 
 from .options import check_lower_bounds
 
-DEFAULT_PLAN_LEAD_S = 0.015
-"""The plan lead with delay: the one that held the 3 ms walks of both engines before PyBullet's
-friction anchor default (10 ms and 25 ms did not on every run; docs/realism.md)."""
+DEFAULT_PLAN_LEAD_S = 0.02
+"""The plan lead with delay: of 15, 17.5 and 20 ms the one with the fewest 3 ms walks above
+sigma_y over both engines and both PyBullet contact settings (20 ms: 2 of 12, the largest peak
+1.023; 15 ms: 3 of 12, up to 1.634; the first touch-down after the push decides: docs/realism.md)."""
 DEFAULT_DOUBLE_SUPPORT_GAIN_SCALE = 0.7
 """The double-support gain factor with delay (0.35 left the touch-down after the push 8 ms early,
 1.52 sigma_y; 0.5-0.7 held on PyBullet; MuJoCo's lag favours the larger: docs/realism.md)."""
