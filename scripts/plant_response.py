@@ -625,6 +625,33 @@ def command_cycle_table(engines: list[str], controller: str, variants: dict) -> 
                   f"{before:.1f} | {z['peak_error_m'] / z['sigma_m']:.3f} |", flush=True)
 
 
+
+def survival_scan_table(engines: list[str], direction_deg: float, forces_n: list[float], no_anchor: bool = False) -> None:
+    """The bisections' standing rectangle case (robust, 0.1 s at 1.0 s, 3 s run) at each force, per
+    engine (and PyBullet with friction anchors off): fell or not, and the capture steps taken (count,
+    last touchdown)."""
+    from wholebody.scenario.runner import run_scenario
+    from wholebody.scenario.schema import validate_scenario
+
+    runs = [(e, e, None) for e in engines] + ([("pybullet", "pybullet, anchors off", {"friction_anchor": False})] if no_anchor else [])
+    print(f"| force [N] at {direction_deg:g} deg | " + " | ".join(f"{n}: fell (capture steps, last touchdown [s])" for _, n, _ in runs) + " |")
+    print("|---|" + "---|" * len(runs))
+    a = np.radians(direction_deg)
+    for f in forces_n:
+        cells = []
+        for engine, _, sim in runs:
+            data = {"robot": "talos", "controller": "robust", "duration_s": 3.0, "gait": {"type": "stand"}, "engine": engine,
+                    "pushes": [{"start_s": 1.0, "duration_s": 0.1, "profile": "rectangle",
+                                "force_n": [float(f * np.cos(a)), float(f * np.sin(a)), 0.0]}]}
+            if sim:
+                data["sim"] = sim
+            s = run_scenario(validate_scenario(data)).summary
+            steps = s["capture_steps"]
+            last = f"{steps[-1]['touchdown_s']:.3f}" if steps else "-"
+            cells.append(f"{'yes' if s['fell'] else 'no'} ({len(steps)}, {last})")
+        print(f"| {f:g} | " + " | ".join(cells) + " |", flush=True)
+
+
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--engines", default="pybullet,mujoco")
@@ -642,6 +669,7 @@ def main() -> None:
     ap.add_argument("--rigid-prediction", type=float, metavar="N",
                     help="the rigid posture's x push of the compare scenario predicted from an N-newton step")
     ap.add_argument("--command-cycle", metavar="CONTROLLER", help="the compare scenario: 500 Hz alternation of u, clamp")
+    ap.add_argument("--survival-scan", metavar="DIR:F1,F2,...", help="rectangles at these forces along DIR deg: fell?")
     ap.add_argument("--dither", choices=("com", "zmp"), help="the plant response: dither on the commanded CoM or ZMP")
     ap.add_argument("--axes", default="x,y")
     ap.add_argument("--walk", action="store_true", help="during the walk (its push removed), per support phase")
@@ -660,6 +688,9 @@ def main() -> None:
         variants = {"kv 500": {"servo_damping_nms": 500.0}} if args.kv500 else {}
         pb = {"friction_anchor false": {"friction_anchor": False}} if args.no_anchor else {}
         walk_events_table(engines, [w.strip() for w in args.walks.split(",")], args.controller, variants, pb)
+    if args.survival_scan:
+        d, fs = args.survival_scan.split(":")
+        survival_scan_table(engines, float(d), [float(v) for v in fs.split(",")], args.no_anchor)
     if args.command_cycle:
         variants = {"kv 500": {"servo_damping_nms": 500.0}} if args.kv500 else {}
         command_cycle_table(engines, args.command_cycle, variants)
