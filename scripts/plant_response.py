@@ -652,6 +652,46 @@ def survival_scan_table(engines: list[str], direction_deg: float, forces_n: list
         print(f"| {f:g} | " + " | ".join(cells) + " |", flush=True)
 
 
+
+def stance_creep(ts: dict, loaded_n: float = 200.0) -> list[dict]:
+    """Per stance (a foot's contact stretch) while its normal force exceeds ``loaded_n``: the sole's
+    largest horizontal displacement from its first such sample (mm) and the largest friction ratio
+    abs(F_t) / F_n there; the touchdown time (s)."""
+    out = []
+    t = ts["time_s"]
+    for side in ("left", "right"):
+        c = np.asarray(ts[f"contact_{side}"], dtype=bool)
+        sole, f = ts[f"sole_{side}_m"][:, :2], ts[f"force_{side}_n"]
+        ons = rising_edges(c)
+        offs = np.flatnonzero(c[:-1] & ~c[1:]) + 1
+        for a in ons:
+            later = offs[offs > a]
+            b = int(later[0]) if later.size else len(c)
+            k = np.flatnonzero(f[a:b, 2] > loaded_n) + a
+            if k.size < 2:
+                continue
+            d = np.linalg.norm(sole[k] - sole[k[0]], axis=1)
+            ratio = np.hypot(f[k, 0], f[k, 1]) / f[k, 2]
+            out.append({"side": side, "touchdown_s": float(t[a]), "creep_mm": 1e3 * float(d.max()),
+                        "max_ratio": float(ratio.max())})
+    return sorted(out, key=lambda r: r["touchdown_s"])
+
+
+def creep_table(engines: list[str], walk: str) -> None:
+    from wholebody.scenario.loader import load_scenario
+    from wholebody.scenario.runner import run_scenario
+    from wholebody.scenario.schema import with_engine
+
+    print("| engine | per stance (touchdown [s]): sole creep while loaded > 200 N [mm] / largest friction ratio there | summary slip [mm] |")
+    print("|---|---|---|")
+    for engine in engines:
+        r = run_scenario(with_engine(load_scenario(LIBRARY / f"{WALKS.get(walk, walk)}.yaml"), engine))
+        rows = stance_creep(r.timeseries)
+        cells = ", ".join(f"{x['touchdown_s']:.3f}: {x['creep_mm']:.3f} / {x['max_ratio']:.2f}" for x in rows)
+        slip = r.summary["contact"].get("max_slip_m") if isinstance(r.summary.get("contact"), dict) else None
+        print(f"| {engine} | {cells} | {'-' if slip is None else f'{1e3 * slip:.3f}'} |", flush=True)
+
+
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--engines", default="pybullet,mujoco")
@@ -670,6 +710,7 @@ def main() -> None:
                     help="the rigid posture's x push of the compare scenario predicted from an N-newton step")
     ap.add_argument("--command-cycle", metavar="CONTROLLER", help="the compare scenario: 500 Hz alternation of u, clamp")
     ap.add_argument("--survival-scan", metavar="DIR:F1,F2,...", help="rectangles at these forces along DIR deg: fell?")
+    ap.add_argument("--creep", metavar="WALK", help="per stance of WALK (a key of WALKS or a scenario): sole creep, friction ratio")
     ap.add_argument("--dither", choices=("com", "zmp"), help="the plant response: dither on the commanded CoM or ZMP")
     ap.add_argument("--axes", default="x,y")
     ap.add_argument("--walk", action="store_true", help="during the walk (its push removed), per support phase")
@@ -688,6 +729,8 @@ def main() -> None:
         variants = {"kv 500": {"servo_damping_nms": 500.0}} if args.kv500 else {}
         pb = {"friction_anchor false": {"friction_anchor": False}} if args.no_anchor else {}
         walk_events_table(engines, [w.strip() for w in args.walks.split(",")], args.controller, variants, pb)
+    if args.creep:
+        creep_table(engines, args.creep)
     if args.survival_scan:
         d, fs = args.survival_scan.split(":")
         survival_scan_table(engines, float(d), [float(v) for v in fs.split(",")], args.no_anchor)
