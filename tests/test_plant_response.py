@@ -137,3 +137,22 @@ def test_command_cycle_counts_a_period_two_alternation():
     u = np.clip(0.001 * (-2.0) ** np.arange(40), -0.14, 0.14)
     assert mod.command_cycle(u[8:]) == 1.0
     assert mod.command_cycle(np.linspace(0.0, 0.1, 50)) == 0.0
+
+
+def test_stance_creep_measures_the_loaded_sole_motion_and_friction_ratio():
+    """One left stance: loaded (300 N, tangential 30 N) from sample 10 to 89 while the sole slides
+    0.5 mm in x; unloaded before and after. Creep 0.5 mm, ratio 0.1; the right foot never loads."""
+    mod = _module()
+    n = 120
+    contact = np.zeros(n, dtype=bool)
+    contact[5:95] = True
+    force = np.zeros((n, 3))
+    force[10:90] = (30.0, 0.0, 300.0)
+    sole = np.zeros((n, 3))
+    sole[10:90, 0] = np.linspace(0.0, 5e-4, 80)
+    ts = {"time_s": np.arange(n) * DT, "contact_left": contact, "contact_right": np.zeros(n, dtype=bool),
+          "sole_left_m": sole, "sole_right_m": np.zeros((n, 3)), "force_left_n": force, "force_right_n": np.zeros((n, 3))}
+    rows = mod.stance_creep(ts)
+    assert len(rows) == 1 and rows[0]["side"] == "left"
+    assert abs(rows[0]["creep_mm"] - 0.5) < 1e-12 and abs(rows[0]["max_ratio"] - 0.1) < 1e-12
+    assert abs(rows[0]["touchdown_s"] - 0.005) < 1e-12
