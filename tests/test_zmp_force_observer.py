@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+from dataclasses import replace
+
 import numpy as np
 import pytest
 
@@ -113,3 +115,43 @@ def test_the_identification_recovers_a_known_step_response():
     ts = {"com_cmd_m": ct, "zmp_contacts_m": p}
     for i in range(2):
         np.testing.assert_allclose(mod.step_response(ts, i, taps), s_true[i], rtol=1e-6, atol=1e-6)
+
+
+def test_the_lead_acts_only_while_u_is_inside_and_stops_when_dropped():
+    square = np.array([[-0.1, -0.1], [0.1, -0.1], [0.1, 0.1], [-0.1, 0.1]])
+    gains = InnerLoopGains(k_zmp=0.0, k_z_per_s=0.0)
+
+    def targets(lead, u_des, drop_at=None):
+        loop = ZmpInnerLoop(replace(gains, force_lead_x_s2=lead), 90.0, 3.34, 1e-3, 3)
+        loop.reset(np.zeros(3), np.zeros(3))
+        out = []
+        for k in range(40):
+            if k == drop_at:
+                loop.drop_force_lead()
+            zmp = np.array([0.004 * max(0, k - 5), 0.0])  # a growing measured-ZMP error: a push
+            out.append(loop.step(u_des, zmp, np.zeros(3), np.zeros(3), square).com_cmd_in_world_m)
+        return np.array(out)
+
+    inside, outside = np.zeros(2), np.array([0.5, 0.0])  # outside: u clamped to the shrunk square
+    assert np.abs(targets(3e-5, inside) - targets(0.0, inside))[:, 0].max() > 1e-6  # the lead acts
+    np.testing.assert_array_equal(targets(3e-5, outside), targets(0.0, outside))  # saturated: never
+    dropped = targets(3e-5, inside, drop_at=20)
+    np.testing.assert_array_equal(dropped[20:], targets(0.0, inside)[20:])
+    assert np.abs(dropped[:20] - targets(0.0, inside)[:20])[:, 0].max() > 1e-6
+
+
+@pytest.mark.physics
+def test_walks_do_not_get_the_lead():
+    # with it the nominal 3 ms walk fell at 1.7 s (the model is the standing body's, docs/realism.md)
+    from wholebody.scenario.runner import TalosRun
+    from wholebody.scenario.schema import validate_scenario
+
+    observers = {}
+    for gait in ({"type": "stand"}, {"type": "walk", "n_steps": 2}):
+        run = TalosRun(validate_scenario({"robot": "talos", "controller": "robust", "duration_s": 0.1, "gait": gait,
+                                          "sensing": {"delay_ms": 3}, "controller_options": {"force_lead_x_s2": 3e-5}}))
+        try:
+            observers[gait["type"]] = run.controller._inner.force_observer
+        finally:
+            run.close()
+    assert observers["stand"] is not None and observers["walk"] is None

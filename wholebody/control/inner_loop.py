@@ -65,7 +65,8 @@ class InnerLoopGains:
             optional capture guards (off by default, see docs/closed_loop.md "Falls").
         force_lead_x_s2, force_lead_y_s2: tau_f^2 of the push-force lead per axis [s^2]
             (:mod:`.zmp_force_observer`; 0 = off, the default): the CoM target gets
-            + (tau_f^2 / m) f with f the ZMP-based push estimate.
+            + (tau_f^2 / m) f with f the ZMP-based push estimate; not while u is clamped, and
+            dropped for walks and at a capture step (:meth:`ZmpInnerLoop.drop_force_lead`).
         force_lead_crossover_hz: crossover of that estimate's complementary filter [Hz].
     """
 
@@ -173,6 +174,13 @@ class ZmpInnerLoop:
         self._time_s = 0.0
         if self.force_observer is not None:
             self.force_observer.reset()
+
+    def drop_force_lead(self) -> None:
+        """Stop the push-force lead (:mod:`.zmp_force_observer`) for the rest of the run: its model is
+        the standing body's, measured in double support (the controller drops it for walks and at a
+        capture step; with it a walk fell at 1.7 s, docs/realism.md). Its CoM-target offset ends at once."""
+        self.force_lead_s2 = np.zeros(2)
+        self.force_observer = None
 
     def shift_frame(self, delta_m: np.ndarray | None) -> None:
         """The controller's CoM frame moved by ``delta_m`` (x, y) [m] (a new CoM bias estimate,
@@ -320,7 +328,9 @@ class ZmpInnerLoop:
         if self.actuator_lead_s > 0.0:
             com_target = com_target + self.actuator_lead_s * self.cd_cmd
         if f_push is not None:
-            if yield_to_force and not guard:
+            # not while u is clamped: there the tracking error is the ankles' last resistance (with the
+            # lead through saturation a 300 N rectangle stepped and fell, docs/realism.md)
+            if yield_to_force and not guard and not saturated:
                 com_target = com_target + (self.force_lead_s2 / self.mass_kg) * f_push
             self.force_observer.record(com_target)
         return InnerLoopOutput(

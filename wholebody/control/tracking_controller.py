@@ -212,6 +212,8 @@ class TrackingController:
                 self._inner.k_z = a * np.array(g.k_z_per_s)
             if "actuator_lead_s" not in self._explicit:
                 self._inner.actuator_lead_s = g.actuator_lead_s
+        if self._reference.is_walking:
+            self._inner.drop_force_lead()  # the push-force lead's model is the standing body's
         self._inner.reset(state.com_in_world_m, state.com_vel_in_world_mps)
         # walking with delay (:mod:`.walk_feedforward`): plan lead, double-support gain
         self.walk_feedforward = WalkFeedforward(self._walk_config, delay_samples, self._reference.is_walking, self.dt_s)
@@ -355,6 +357,7 @@ class TrackingController:
         # the measured ZMP of a fresh stance chatters between the feet (contact flicker, 20-120 mm
         # from one ms to the next); the ZMP servo would feed that into the commanded CoM
         self._inner.k_zmp = 0.0
+        self._inner.drop_force_lead()  # its model is the standing body's
         self.contact.on_capture_step()  # issue 10: and the flicker would make the loop chatter
         return self._reference
 

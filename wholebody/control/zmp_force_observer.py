@@ -23,7 +23,9 @@ a complementary filter: the push's onset from the ZMP (noise ~4 N), the low freq
 the two-parameter model drifts) from the momentum observer's f_hat, crossover ``crossover_hz``.
 The lead: the CoM target sent to the IK gets + (tau_f^2 / m) f per axis (``force_lead_s2``),
 a feedforward through the body's response: it needs no loop gain on the delayed ZMP beyond the
-own-model error (the loop closes only through P - P0).
+own-model error (the loop closes only through P - P0). The inner loop applies it only while u is
+inside the shrunk support polygon (the tracking error is the ankles' last resistance once u is
+clamped) and drops it for walks and at a capture step (the model is the standing body's).
 
 The constants are PyBullet's (1 kHz, the contact settings of docs/contact.md), identified by a
 +-2 um dither on the commanded CoM (P0, P1, rho) and the 100 N rectangle's onset (g0, g1), undelayed
