@@ -308,3 +308,18 @@ def test_mujoco_read_equals_the_per_element_code():
         v_ref[b.pin_v_indices] = qvel[b.mj_v_indices]
         assert np.array_equal(q, q_ref) and np.array_equal(v, v_ref)
         b.step()
+
+
+def test_planned_support_reused_equals_the_plan_at_every_sample():
+    from wholebody.control.reference_cache import ReferenceCache
+    from wholebody.control.tracking_controller import TrackingController
+
+    ref = _walking_reference()
+    ctl = object.__new__(TrackingController)  # only the planned-polygon lookup's state
+    ctl._cache, ctl._last_planned = ReferenceCache(), None
+    distinct = set()
+    for k in list(range(ref.n)) + [ref.n, ref.n + 3]:  # past the end: the last sample's polygon
+        got = ctl._planned_support(ref, k)
+        assert np.array_equal(got, ref.support_polygon(min(k, ref.n - 1)))
+        distinct.add(id(got))
+    assert len(distinct) >= 4  # double support, left, right stance: new polygons where the key changes
