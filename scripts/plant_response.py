@@ -578,6 +578,120 @@ def rigid_prediction_table(engines: list[str], force_n: float) -> None:
               f"{1e3 * float(np.nanmin(ts['support_margin_m'])):.1f} |", flush=True)
 
 
+
+def command_cycle(u_m: np.ndarray, jump_m: float = JUMP_M) -> float:
+    """Fraction of samples where the command reverses by more than ``jump_m`` both into and out of
+    the sample (a period-2, i.e. 500 Hz at 1 ms, alternation)."""
+    du = np.diff(np.asarray(u_m, dtype=float))
+    rev = (du[:-1] * du[1:] < 0.0) & (np.abs(du[:-1]) > jump_m) & (np.abs(du[1:]) > jump_m)
+    return float(np.mean(rev)) if rev.size else 0.0
+
+
+def command_cycle_table(engines: list[str], controller: str, variants: dict) -> None:
+    """The compare scenario with ``controller`` per engine: on each axis the fraction of samples
+    where the commanded ZMP alternates at 500 Hz (:func:`command_cycle`), where it sits within 1 mm
+    of the inner loop's clamp (the support polygon shrunk by 10 mm), the first commanded samples,
+    and the measured ZMP's 11 ms running median just before the first push."""
+    from dataclasses import replace
+
+    from wholebody.gait.support_region import signed_margin
+    from wholebody.scenario.loader import load_scenario
+    from wholebody.scenario.runner import run_scenario
+    from wholebody.scenario.schema import scenario_to_dict, validate_scenario, with_engine
+    from wholebody.sim.engines import default_settings
+
+    print("| controller | engine | axis | 500 Hz alternation of u [fraction of samples] | u at the clamp [fraction] | "
+          "u, first 14 samples [mm] | measured ZMP before the push, running median [mm] | peak / sigma |")
+    print("|---|---|---|---|---|---|---|---|")
+    runs = [(e, "", None) for e in engines] + [("mujoco", f" ({n})", ov) for n, ov in variants.items()]
+    for engine, vname, ov in runs:
+        data = scenario_to_dict(with_engine(load_scenario(LIBRARY / "compare_controllers.yaml"), engine))
+        data["controller"] = controller
+        settings = replace(default_settings(engine, 0.001), **ov) if ov else None
+        result = run_scenario(validate_scenario(data), sim_settings=settings)
+        ts, summ = result.timeseries, result.summary
+        u = ts["zmp_cmd_m"]
+        ok = np.all(np.isfinite(u), axis=1)
+        clamp = []
+        for k in np.flatnonzero(ok):
+            poly = ts["support_polygon_m"][k]
+            poly = poly[np.isfinite(poly[:, 0])]
+            clamp.append(abs(signed_margin((float(u[k, 0]), float(u[k, 1])), poly) - 0.01) < 1e-3)
+        for a, name in enumerate("xy"):
+            first = " ".join(f"{1e3 * v:.0f}" for v in u[1:15, a])
+            before = 1e3 * float(running_median(ts["zmp_contacts_m"][:, a])[990])
+            z = summ["zmp"][name]
+            print(f"| {controller} | {engine}{vname} | {name} | {command_cycle(u[ok, a]):.3f} | {np.mean(clamp):.3f} | {first} | "
+                  f"{before:.1f} | {z['peak_error_m'] / z['sigma_m']:.3f} |", flush=True)
+
+
+
+def survival_scan_table(engines: list[str], direction_deg: float, forces_n: list[float], no_anchor: bool = False) -> None:
+    """The bisections' standing rectangle case (robust, 0.1 s at 1.0 s, 3 s run) at each force, per
+    engine (and PyBullet with friction anchors off): fell or not, and the capture steps taken (count,
+    last touchdown)."""
+    from wholebody.scenario.runner import run_scenario
+    from wholebody.scenario.schema import validate_scenario
+
+    runs = [(e, e, None) for e in engines] + ([("pybullet", "pybullet, anchors off", {"friction_anchor": False})] if no_anchor else [])
+    print(f"| force [N] at {direction_deg:g} deg | " + " | ".join(f"{n}: fell (capture steps, last touchdown [s])" for _, n, _ in runs) + " |")
+    print("|---|" + "---|" * len(runs))
+    a = np.radians(direction_deg)
+    for f in forces_n:
+        cells = []
+        for engine, _, sim in runs:
+            data = {"robot": "talos", "controller": "robust", "duration_s": 3.0, "gait": {"type": "stand"}, "engine": engine,
+                    "pushes": [{"start_s": 1.0, "duration_s": 0.1, "profile": "rectangle",
+                                "force_n": [float(f * np.cos(a)), float(f * np.sin(a)), 0.0]}]}
+            if sim:
+                data["sim"] = sim
+            s = run_scenario(validate_scenario(data)).summary
+            steps = s["capture_steps"]
+            last = f"{steps[-1]['touchdown_s']:.3f}" if steps else "-"
+            cells.append(f"{'yes' if s['fell'] else 'no'} ({len(steps)}, {last})")
+        print(f"| {f:g} | " + " | ".join(cells) + " |", flush=True)
+
+
+
+def stance_creep(ts: dict, loaded_n: float = 200.0) -> list[dict]:
+    """Per stance (a foot's contact stretch) while its normal force exceeds ``loaded_n``: the sole's
+    largest horizontal displacement from its first such sample (mm) and the largest friction ratio
+    abs(F_t) / F_n there; the touchdown time (s)."""
+    out = []
+    t = ts["time_s"]
+    for side in ("left", "right"):
+        c = np.asarray(ts[f"contact_{side}"], dtype=bool)
+        sole, f = ts[f"sole_{side}_m"][:, :2], ts[f"force_{side}_n"]
+        ons = rising_edges(c)
+        offs = np.flatnonzero(c[:-1] & ~c[1:]) + 1
+        for a in ons:
+            later = offs[offs > a]
+            b = int(later[0]) if later.size else len(c)
+            k = np.flatnonzero(f[a:b, 2] > loaded_n) + a
+            if k.size < 2:
+                continue
+            d = np.linalg.norm(sole[k] - sole[k[0]], axis=1)
+            ratio = np.hypot(f[k, 0], f[k, 1]) / f[k, 2]
+            out.append({"side": side, "touchdown_s": float(t[a]), "creep_mm": 1e3 * float(d.max()),
+                        "max_ratio": float(ratio.max())})
+    return sorted(out, key=lambda r: r["touchdown_s"])
+
+
+def creep_table(engines: list[str], walk: str) -> None:
+    from wholebody.scenario.loader import load_scenario
+    from wholebody.scenario.runner import run_scenario
+    from wholebody.scenario.schema import with_engine
+
+    print("| engine | per stance (touchdown [s]): sole creep while loaded > 200 N [mm] / largest friction ratio there | summary slip [mm] |")
+    print("|---|---|---|")
+    for engine in engines:
+        r = run_scenario(with_engine(load_scenario(LIBRARY / f"{WALKS.get(walk, walk)}.yaml"), engine))
+        rows = stance_creep(r.timeseries)
+        cells = ", ".join(f"{x['touchdown_s']:.3f}: {x['creep_mm']:.3f} / {x['max_ratio']:.2f}" for x in rows)
+        slip = r.summary["contact"].get("max_slip_m") if isinstance(r.summary.get("contact"), dict) else None
+        print(f"| {engine} | {cells} | {'-' if slip is None else f'{1e3 * slip:.3f}'} |", flush=True)
+
+
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--engines", default="pybullet,mujoco")
@@ -594,6 +708,9 @@ def main() -> None:
                     help="comma-separated profile:direction_deg:magnitude (rectangle: N, worst_case: gamma), e.g. rectangle:90:260")
     ap.add_argument("--rigid-prediction", type=float, metavar="N",
                     help="the rigid posture's x push of the compare scenario predicted from an N-newton step")
+    ap.add_argument("--command-cycle", metavar="CONTROLLER", help="the compare scenario: 500 Hz alternation of u, clamp")
+    ap.add_argument("--survival-scan", metavar="DIR:F1,F2,...", help="rectangles at these forces along DIR deg: fell?")
+    ap.add_argument("--creep", metavar="WALK", help="per stance of WALK (a key of WALKS or a scenario): sole creep, friction ratio")
     ap.add_argument("--dither", choices=("com", "zmp"), help="the plant response: dither on the commanded CoM or ZMP")
     ap.add_argument("--axes", default="x,y")
     ap.add_argument("--walk", action="store_true", help="during the walk (its push removed), per support phase")
@@ -612,6 +729,14 @@ def main() -> None:
         variants = {"kv 500": {"servo_damping_nms": 500.0}} if args.kv500 else {}
         pb = {"friction_anchor false": {"friction_anchor": False}} if args.no_anchor else {}
         walk_events_table(engines, [w.strip() for w in args.walks.split(",")], args.controller, variants, pb)
+    if args.creep:
+        creep_table(engines, args.creep)
+    if args.survival_scan:
+        d, fs = args.survival_scan.split(":")
+        survival_scan_table(engines, float(d), [float(v) for v in fs.split(",")], args.no_anchor)
+    if args.command_cycle:
+        variants = {"kv 500": {"servo_damping_nms": 500.0}} if args.kv500 else {}
+        command_cycle_table(engines, args.command_cycle, variants)
     if args.rigid_prediction:
         rigid_prediction_table(engines, args.rigid_prediction)
     if args.inside_check:
