@@ -40,6 +40,7 @@ import numpy as np
 
 from ..exceptions import ParameterError
 from ..gait import support_region as polygon
+from .fast_init import fast_init
 from .zmp_force_observer import ZmpForceObserver
 
 
@@ -64,7 +65,8 @@ class InnerLoopGains:
             optional capture guards (off by default, see docs/closed_loop.md "Falls").
         force_lead_x_s2, force_lead_y_s2: tau_f^2 of the push-force lead per axis [s^2]
             (:mod:`.zmp_force_observer`; 0 = off, the default): the CoM target gets
-            + (tau_f^2 / m) f with f the ZMP-based push estimate.
+            + (tau_f^2 / m) f with f the ZMP-based push estimate; not while u is clamped, and
+            dropped for walks and at a capture step (:meth:`ZmpInnerLoop.drop_force_lead`).
         force_lead_crossover_hz: crossover of that estimate's complementary filter [Hz].
     """
 
@@ -104,6 +106,7 @@ class InnerLoopGains:
                                                      f"got {self.capture_margin_m!r}")
 
 
+@fast_init  # built every step: one dict update instead of a setattr per field
 @dataclass(frozen=True)
 class InnerLoopOutput:
     """One step of the inner loop.
@@ -171,6 +174,13 @@ class ZmpInnerLoop:
         self._time_s = 0.0
         if self.force_observer is not None:
             self.force_observer.reset()
+
+    def drop_force_lead(self) -> None:
+        """Stop the push-force lead (:mod:`.zmp_force_observer`) for the rest of the run: its model is
+        the standing body's, measured in double support (the controller drops it for walks and at a
+        capture step; with it a walk fell at 1.7 s, docs/realism.md). Its CoM-target offset ends at once."""
+        self.force_lead_s2 = np.zeros(2)
+        self.force_observer = None
 
     def shift_frame(self, delta_m: np.ndarray | None) -> None:
         """The controller's CoM frame moved by ``delta_m`` (x, y) [m] (a new CoM bias estimate,
@@ -249,7 +259,7 @@ class ZmpInnerLoop:
         ``yield_to_force=False`` drops f_hat from the commanded CoM dynamics (the robot then
         resists the push through the ground reaction, like the rigid posture).
         """
-        hull = self.shrunk_support(support_polygon_m)
+        hull = self.hull(support_polygon_m, self.gains.support_margin_m)  # shrunk_support
         u_des = np.asarray(zmp_des_m, dtype=float)[:2]
         u, saturated = polygon.clamp(u_des, hull)
         # the measured DCM xi = c + c_dot/omega0: the point the ZMP must reach to stop the CoM
@@ -301,9 +311,10 @@ class ZmpInnerLoop:
             v0, v1 = self.cd_cmd.tolist()
             u0, u1 = u.tolist()
             a0, a1 = w2 * (c0 - u0) + f0 / mass, w2 * (c1 - u1) + f1 / mass
-            if _finite2(p):  # no contact (both feet off the floor): LIPM alone
+            p0, p1 = p.tolist()
+            if math.isfinite(p0) and math.isfinite(p1):  # no contact (both feet off the floor): LIPM alone
                 um0, um1 = self._u_at_measurement(u).tolist()
-                e0, e1 = float(p[0]) - um0, float(p[1]) - um1
+                e0, e1 = p0 - um0, p1 - um1
                 kp0, kp1 = _pair(self.k_zmp)
                 kd0, kd1 = _pair(self.k_z)
                 a0, a1 = a0 + kp0 * w2 * e0, a1 + kp1 * w2 * e1
@@ -317,7 +328,9 @@ class ZmpInnerLoop:
         if self.actuator_lead_s > 0.0:
             com_target = com_target + self.actuator_lead_s * self.cd_cmd
         if f_push is not None:
-            if yield_to_force and not guard:
+            # not while u is clamped: there the tracking error is the ankles' last resistance (with the
+            # lead through saturation a 300 N rectangle stepped and fell, docs/realism.md)
+            if yield_to_force and not guard and not saturated:
                 com_target = com_target + (self.force_lead_s2 / self.mass_kg) * f_push
             self.force_observer.record(com_target)
         return InnerLoopOutput(

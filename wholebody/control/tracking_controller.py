@@ -212,6 +212,8 @@ class TrackingController:
                 self._inner.k_z = a * np.array(g.k_z_per_s)
             if "actuator_lead_s" not in self._explicit:
                 self._inner.actuator_lead_s = g.actuator_lead_s
+        if self._reference.is_walking:
+            self._inner.drop_force_lead()  # the push-force lead's model is the standing body's
         self._inner.reset(state.com_in_world_m, state.com_vel_in_world_mps)
         # walking with delay (:mod:`.walk_feedforward`): plan lead, double-support gain
         self.walk_feedforward = WalkFeedforward(self._walk_config, delay_samples, self._reference.is_walking, self.dt_s)
@@ -232,10 +234,13 @@ class TrackingController:
         inner, contact = self._inner, self.contact
         if inner is None:
             raise ParameterError("controller", "reset() must be called before step()")
-        ref = self._reference
+        ref, bias = self._reference, self.com_bias
         k = min(int(round(state.time_s / self.dt_s)), ref.n - 1)
-        c = self.com_bias.corrected(np.asarray(state.com_in_world_m, dtype=float))
+        c = np.asarray(state.com_in_world_m, dtype=float)
+        if bias.enabled:  # (corrected, commanded and update return their input / None when off)
+            c = bias.corrected(c)
         cd = np.asarray(state.com_vel_in_world_mps, dtype=float)
+        (c0, c1), (cd0, cd1) = c[:2].tolist(), cd[:2].tolist()
         planned = self._planned_support(ref, k)
         if self._step.capture_step and not ref.is_walking:
             last = self.capture_steps[-1] if self.capture_steps else None
@@ -244,10 +249,9 @@ class TrackingController:
 
                 ref = self._reference = settle_at(ref, k, c[:2] + cd[:2] / self._omega0, self._omega0, self.dt_s)
             elif (last is None or k > last.touchdown_sample) and len(self.capture_steps) < self._step.capture_step_max:
-                stepped = self._maybe_step(k, c, cd, planned)
+                stepped = self._maybe_step(k, c, cd, planned, (c0, c1, cd0, cd1))
                 if stepped is not ref:
                     ref, planned = stepped, self._planned_support(stepped, k)
-        (c0, c1), (cd0, cd1) = c[:2].tolist(), cd[:2].tolist()
         (r0, r1), (rd0, rd1) = ref.com_m[k, :2].tolist(), ref.com_vel_mps[k, :2].tolist()
         mu0, mu1 = ref.zmp_m[k].tolist()
         # (6) with e = phi - x_hat per axis on floats (law.zmp_command's operations)
@@ -264,11 +268,14 @@ class TrackingController:
         except ParameterError:  # measured polygon degenerate (a foot tipping on an edge): use the plan
             out = inner.step(u_des, zmp, c, cd, planned)
         self.last = out
-        com_target = self.com_bias.commanded(out.com_cmd_in_world_m)
+        com_target = out.com_cmd_in_world_m
+        if bias.enabled:  # (commanded and update return their input / None when off)
+            com_target = bias.commanded(com_target)
         lead = walk.com_lead(ref, k) if walk.active else None
         if lead is not None:
             com_target = com_target + lead
-        inner.shift_frame(self.com_bias.update(out.force_hat_in_world_n, cd))
+        if bias.enabled:
+            inner.shift_frame(bias.update(out.force_hat_in_world_n, cd))
         contact.update(k, ref, state, out)
         return self._targets(k, com_target, out.zmp_cmd_in_world_m)
 
@@ -312,12 +319,14 @@ class TrackingController:
         ref = self._reference
         return None if ref is None else {side: ref.in_contact[side] for side in ("left", "right")}
 
-    def _maybe_step(self, k: int, c: np.ndarray, cd: np.ndarray, planned: np.ndarray):
+    def _maybe_step(self, k: int, c: np.ndarray, cd: np.ndarray, planned: np.ndarray,
+                    floats: tuple[float, float, float, float] | None = None):
         """Insert a capture step once the measured DCM is within ``capture_step_trigger_m`` of the
         front or back edge of the planned support polygon (the ankles alone cannot capture it);
         returns the (possibly new) reference."""
-        ref, opt = self._reference, self._step
-        (c0, c1), (cd0, cd1), w = c[:2].tolist(), cd[:2].tolist(), self._omega0
+        ref, opt, w = self._reference, self._step, self._omega0
+        # c[0], c[1], cd[0], cd[1] as floats (the caller's, when given)
+        c0, c1, cd0, cd1 = floats if floats is not None else (*c[:2].tolist(), *cd[:2].tolist())
         hull = self._inner.hull(planned)
         # xi = c + c_dot / omega0 on floats first (every standing step), as an array once it steps
         if support_region.signed_margin((c0 + cd0 / w, c1 + cd1 / w), hull) >= opt.capture_step_trigger_m:
@@ -348,6 +357,7 @@ class TrackingController:
         # the measured ZMP of a fresh stance chatters between the feet (contact flicker, 20-120 mm
         # from one ms to the next); the ZMP servo would feed that into the commanded CoM
         self._inner.k_zmp = 0.0
+        self._inner.drop_force_lead()  # its model is the standing body's
         self.contact.on_capture_step()  # issue 10: and the flicker would make the loop chatter
         return self._reference
 
