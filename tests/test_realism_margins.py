@@ -213,6 +213,8 @@ def test_peak_split_on_a_synthetic_series():
     assert s["peak_abs_u_minus_mu_m"] == pytest.approx(0.04)
     assert s["hf_rms_after_m"] == pytest.approx(0.002 / np.sqrt(2), rel=0.05)  # sine RMS, the 20 Hz high-pass passes it
     assert s["hf_rms_push_m"] < 2e-4  # the bump is below 20 Hz
+    assert s["onset_max_abs_meas_minus_u_m"] == 0.0  # z = u in the first 0.1 s of the push
+    assert s["end_max_abs_meas_minus_u_m"] == pytest.approx(0.05)  # the peak sample, 50 ms after the end
 
 
 def test_noise_seed_curve_plots_with_equal_seeds(rm, tmp_path):
