@@ -33,6 +33,7 @@ KNOBS = {
     "com_offset_estimate_nominal_3ms": ("model_error.com_offset_m",
                                         "CoM model offset [m] (both axes), bias estimator, nominal profile, 3 ms"),
     "noise_seeds": ("sensing.noise.scale", "noise [x nominal], seed (estimated, no delay)"),
+    "nominal_delay_seeds": ("sensing.delay_ms", "delay [ms], seed (estimated, nominal noise)"),
     "payload": ("payload", "payload at the torso [kg]"),
     "model_scale": ("model_error", "controller's LIPM model"),
 }
@@ -59,7 +60,7 @@ def _json(raw: Any) -> Any:
 
 def _value(row: dict, knob: str):
     raw = row[f"grid.{KNOBS[knob][0]}"]
-    if knob == "noise_seeds":
+    if knob.endswith("_seeds"):
         return (raw, row["grid.seed"])
     if knob.startswith("com_offset"):
         return _json(raw)[0]
@@ -242,11 +243,16 @@ def _span(s: tuple[float, float] | None) -> str:
     return "-" if s is None else f"{s[0]:.3f}-{s[1]:.3f}"
 
 
-def seed_side_by_side(curves: dict[str, list]) -> list[str]:
+def _unseeded(knob: str) -> str:
+    """The knob a ``*_seeds`` store repeats over seeds (its label names the axis)."""
+    return {"noise_seeds": "noise", "nominal_delay_seeds": "nominal_delay"}.get(knob, knob)
+
+
+def seed_side_by_side(curves: dict[str, list], label: str = "noise [x nominal]") -> list[str]:
     """noise_seeds on both engines: min-max over the seeds per noise scale, (a) and (b) on every
     seed; engines marked where the seed means differ by more than 10 %."""
     red = {e: {s[0]: s for s in seed_curve(c)} for e, c in curves.items()}
-    lines = ["| noise [x nominal] | seeds | wc x PyBullet (min-max) | wc x MuJoCo (min-max) | wc y PyBullet (min-max) | "
+    lines = [f"| {label} | seeds | wc x PyBullet (min-max) | wc x MuJoCo (min-max) | wc y PyBullet (min-max) | "
              "wc y MuJoCo (min-max) | (a) every seed, PyBullet / MuJoCo | (b) every seed, PyBullet / MuJoCo | "
              "engines differ > 10 % (seed means) |", "|---|---|---|---|---|---|---|---|---|"]
     yn = {True: "yes", False: "no", None: "-"}
@@ -268,7 +274,7 @@ def seed_side_by_side(curves: dict[str, list]) -> list[str]:
 def margin_of(knob: str, curve: list) -> tuple[str, str]:
     """Criteria (a) and (b) as text: the largest value kept (signed knobs: both sides), or for
     a non-numeric knob the values that keep it."""
-    if knob == "noise_seeds":
+    if knob.endswith("_seeds"):
         red = [(s, None, a, b) for s, _, _, a, b, _ in seed_curve(curve)]
         return tuple(str(largest(red, i, True)) for i in (0, 1))  # type: ignore[return-value]
     if not all(isinstance(v, (int, float)) for v, *_ in curve):
@@ -364,7 +370,7 @@ def _plot_engines(knob: str, curves: dict[str, list], png_dir: Path) -> Path:
     colors = {"x": "tab:blue", "y": "tab:orange"}
     for engine, curve in curves.items():
         style, shift = styles[engine]
-        if knob == "noise_seeds":
+        if knob.endswith("_seeds"):
             red = seed_curve(curve)
             xs = [s[0] * (1 + 0.02 * (shift - 0.5)) for s in red]
             for i, name in enumerate("xy"):
@@ -379,7 +385,7 @@ def _plot_engines(knob: str, curves: dict[str, list], png_dir: Path) -> Path:
                 ax.plot(xs, [p[i] if p[i] is not None else float("nan") for _, p, *_ in curve], style,
                         color=colors[name], label=f"{engine}, 0.9 gamma worst case {name}")
     ax.axhline(1.0, color="k", lw=0.8, ls=":")
-    ax.set_xlabel(KNOBS["noise" if knob == "noise_seeds" else knob][1])
+    ax.set_xlabel(KNOBS[_unseeded(knob)][1])
     ax.set_ylabel("peak ZMP error / sigma")
     ax.legend(fontsize=7)
     fig.tight_layout()
@@ -444,8 +450,8 @@ def main() -> None:
             numeric = all(isinstance(v, (int, float)) for v, *_ in curve)
             if numeric and not knob.startswith("com_offset"):
                 print(f"\nlargest value keeping (a): {largest(curve, 0, True)}; (b): {largest(curve, 1, True)}")
-            if knob == "noise_seeds":
-                print("\n| noise [x nominal] | seeds | wc x peak / sigma_x (min-max) | wc y peak / sigma_y (min-max) | "
+            if knob.endswith("_seeds"):
+                print(f"\n| {KNOBS[_unseeded(knob)][1]} | seeds | wc x peak / sigma_x (min-max) | wc y peak / sigma_y (min-max) | "
                       "(a) on every seed | (b) on every seed |\n|---|---|---|---|---|---|")
                 for scale, seeds, spans, ok_a, ok_b, _ in seed_curve(curve):
                     print(f"| {scale} | {', '.join(map(str, seeds))} | {_span(spans[0])} | {_span(spans[1])} | "
@@ -455,8 +461,9 @@ def main() -> None:
                 _plot_one(knob, f"realism_{knob}{suffix}", curve, Path(a.png))
         if len(curves) == 2:
             print(f"\n### {knob}: PyBullet and MuJoCo\n")
-            print("\n".join(seed_side_by_side(curves) if knob == "noise_seeds" else side_by_side(knob, curves, rms)))
-            if a.png and (knob == "noise_seeds" or all(isinstance(v, (int, float)) for v, *_ in curves["pybullet"])):
+            print("\n".join(seed_side_by_side(curves, KNOBS[_unseeded(knob)][1]) if knob.endswith("_seeds")
+                             else side_by_side(knob, curves, rms)))
+            if a.png and (knob.endswith("_seeds") or all(isinstance(v, (int, float)) for v, *_ in curves["pybullet"])):
                 _plot_engines(knob, curves, Path(a.png))
     if summary:
         print("\n### margins per engine\n\n| knob | engine | (a) largest value | (b) largest value |\n|---|---|---|---|")

@@ -162,7 +162,7 @@ def test_wrong_engine_in_store_is_an_error(rm, tmp_path, monkeypatch):
 CAMPAIGNS = Path(__file__).resolve().parents[1] / "scripts" / "campaigns"
 
 
-@pytest.mark.parametrize("knob", ["noise_seeds", "com_offset", "payload", "model_scale"])
+@pytest.mark.parametrize("knob", ["noise_seeds", "com_offset", "payload", "model_scale", "nominal_delay_seeds"])
 def test_mujoco_campaigns_are_the_pybullet_cases_on_mujoco(knob):
     from wholebody.campaign.case import expand
     from wholebody.campaign.spec import load_campaign
@@ -223,3 +223,14 @@ def test_noise_seed_curve_plots_with_equal_seeds(rm, tmp_path):
              [((1.0, s), [0.85 + 0.01 * s, 0.86], True, True) for s in range(3)] for e in ("pybullet", "mujoco")}
     out = rm._plot_engines("noise_seeds", curve, tmp_path)
     assert out.name == "margin_noise_seeds_engines.png" and out.stat().st_size > 1000
+
+
+def test_seed_campaigns_hold_their_seed_zero_knob_cases():
+    from wholebody.campaign.case import expand
+    from wholebody.campaign.spec import load_campaign
+
+    for seeded, knob in (("nominal_delay_seeds", "nominal_delay"), ("noise_seeds", "noise")):
+        ids = {c.case_id for c in expand(load_campaign(CAMPAIGNS / f"realism_{seeded}.yaml"))}
+        base = {c.case_id: c for c in expand(load_campaign(CAMPAIGNS / f"realism_{knob}.yaml"))}
+        kept = {cid for cid, c in base.items() if c.scenario.get("sensing", {}).get("delay_ms", 0) != 20}
+        assert kept and kept <= ids  # seed 0 of the seeded campaign is the knob's own case (same id)
