@@ -323,3 +323,38 @@ def test_planned_support_reused_equals_the_plan_at_every_sample():
         assert np.array_equal(got, ref.support_polygon(min(k, ref.n - 1)))
         distinct.add(id(got))
     assert len(distinct) >= 4  # double support, left, right stance: new polygons where the key changes
+
+
+def test_a_law_put_in_the_controllers_place_gets_zmp_command_every_step():
+    """Scripts record or dither (6) by replacing ``controller.law`` with a wrapper of
+    ``zmp_command`` (scripts/hinf_engine_gap.py, scripts/plant_response.py --dither zmp): the
+    controller's float fast path is only for the plain TrackingLaw, a wrapper is called."""
+    pytest.importorskip("mujoco")
+    from wholebody.scenario.loader import load_scenario_text
+    from wholebody.scenario.runner import TalosRun
+
+    text = "robot: talos\ncontroller: robust\nengine: mujoco\nduration_s: 0.03\n"
+    plain = TalosRun(load_scenario_text(text))
+    wrapped = TalosRun(load_scenario_text(text))
+    law, calls = wrapped.controller.law, []
+
+    class Recording:
+        def zmp_command(self, mu, phi, x_hat):
+            calls.append(np.array(x_hat))
+            u = np.array(law.zmp_command(mu, phi, x_hat))
+            return u + np.array([1e-3, 0.0]) if len(calls) > 10 else u
+
+        def __getattr__(self, name):
+            return getattr(law, name)
+
+    wrapped.controller.law = Recording()
+    try:
+        for k in range(plain.n_steps):
+            plain.step(k)
+            wrapped.step(k)
+        assert len(calls) == plain.n_steps
+        a, b = plain.result(1.0).timeseries["zmp_cmd_m"], wrapped.result(1.0).timeseries["zmp_cmd_m"]
+        assert np.array_equal(a[:11], b[:11], equal_nan=True) and not np.array_equal(a[12:], b[12:])
+    finally:
+        plain.close()
+        wrapped.close()

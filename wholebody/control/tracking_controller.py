@@ -41,6 +41,7 @@ from .options import pop_config
 from .reference_cache import ReferenceCache
 from .com_bias import ComBiasConfig, ComBiasEstimator
 from .robust import design_gains
+from .tracking import TrackingLaw
 from .walk_feedforward import WalkFeedforward, WalkFeedforwardConfig
 
 @dataclass(frozen=True)
@@ -251,9 +252,14 @@ class TrackingController:
                 if stepped is not ref:
                     ref, planned = stepped, self._planned_support(stepped, k)
         (r0, r1), (rd0, rd1) = ref.com_m[k, :2].tolist(), ref.com_vel_mps[k, :2].tolist()
-        mu0, mu1 = ref.zmp_m[k].tolist()
-        # (6) with e = phi - x_hat per axis on floats (law.zmp_command's operations)
-        u_des = self.law.zmp_command_of_errors(mu0, mu1, (r0 - c0, rd0 - cd0), (r1 - c1, rd1 - cd1))
+        law = self.law
+        if type(law) is TrackingLaw:  # (6) with e = phi - x_hat per axis on floats (zmp_command's operations)
+            mu0, mu1 = ref.zmp_m[k].tolist()
+            u_des = law.zmp_command_of_errors(mu0, mu1, (r0 - c0, rd0 - cd0), (r1 - c1, rd1 - cd1))
+        else:  # a law put in its place (scripts record or dither zmp_command): the generic call
+            x_hat = np.array([[c0, cd0], [c1, cd1]])
+            phi = np.array([[r0, rd0], [r1, rd1]])
+            u_des = law.zmp_command(ref.zmp_m[k], phi, x_hat)
         polygon = planned if self._polygon_mode == "planned" else state.support_polygon_in_world_m
         polygon = contact.support_polygon(k, ref, polygon)
         inner.reference_com_m = ref.com_m[k]
