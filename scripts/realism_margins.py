@@ -33,6 +33,7 @@ KNOBS = {
     "com_offset_estimate_nominal_3ms": ("model_error.com_offset_m",
                                         "CoM model offset [m] (both axes), bias estimator, nominal profile, 3 ms"),
     "noise_seeds": ("sensing.noise.scale", "noise [x nominal], seed (estimated, no delay)"),
+    "nominal_delay_seeds": ("sensing.delay_ms", "delay [ms], seed (estimated, nominal noise)"),
     "payload": ("payload", "payload at the torso [kg]"),
     "model_scale": ("model_error", "controller's LIPM model"),
 }
@@ -59,7 +60,7 @@ def _json(raw: Any) -> Any:
 
 def _value(row: dict, knob: str):
     raw = row[f"grid.{KNOBS[knob][0]}"]
-    if knob == "noise_seeds":
+    if knob.endswith("_seeds"):
         return (raw, row["grid.seed"])
     if knob.startswith("com_offset"):
         return _json(raw)[0]
@@ -133,6 +134,19 @@ def table(knob: str, rows: list[dict], label: str | None = None) -> tuple[list[s
     return lines, curve
 
 
+def tracking(knob: str, rows: list[dict]) -> dict:
+    """Per knob value: the commanded-vs-measured ZMP RMS while the push acts [m], on x for the x
+    worst case and on y for the y worst case (None where absent)."""
+    out: dict = {}
+    for r in rows:
+        case = _case(r)
+        if r["status"] != "ok" or case == "stand":
+            continue
+        out.setdefault(_value(r, knob), [None, None])["xy".index(case[2])] = \
+            r.get(f"zmp.{case[2]}.commanded_vs_measured_rms_pushes_m")
+    return out
+
+
 def largest(curve: list, index: int, numeric: bool):
     """The largest |knob value| with every value of smaller magnitude passing (numeric knobs);
     criterion (a) for ``index`` 0, (b) for 1; None if the smallest value fails or not numeric."""
@@ -162,15 +176,16 @@ def largest_signed(curve: list, index: int) -> tuple[Any, Any]:
 
 def seed_curve(curve: list) -> list:
     """The noise_seeds curve reduced over the seeds, per noise scale: ``(scale, seeds, [(min_x,
-    max_x), (min_y, max_y)], a on every seed, b on every seed)``."""
+    max_x), (min_y, max_y)], a on every seed, b on every seed, [mean_x, mean_y])``."""
     out = []
     for scale in sorted({v[0] for v, *_ in curve}):
         cs = [c for c in curve if c[0][0] == scale]
-        spans = []
+        spans, means = [], []
         for i in range(2):
             p = [c[1][i] for c in cs if c[1][i] is not None]
             spans.append((min(p), max(p)) if p else None)
-        out.append((scale, [c[0][1] for c in cs], spans, all(c[2] for c in cs), all(c[3] for c in cs)))
+            means.append(sum(p) / len(p) if p else None)
+        out.append((scale, [c[0][1] for c in cs], spans, all(c[2] for c in cs), all(c[3] for c in cs), means))
     return out
 
 
@@ -196,14 +211,20 @@ def _diff_cell(rels: dict[str, float | None]) -> str:
     return ", ".join(out) if out else "no"
 
 
-def side_by_side(knob: str, curves: dict[str, list]) -> list[str]:
+def side_by_side(knob: str, curves: dict[str, list], rms: dict[str, dict] | None = None) -> list[str]:
     """Both engines' peaks per knob value (PyBullet, MuJoCo), the relative difference of MuJoCo
-    from PyBullet marked ``**`` where it exceeds 10 %, and (a), (b) per engine."""
+    from PyBullet marked ``**`` where it exceeds 10 %, and (a), (b) per engine; with ``rms``
+    (engine -> :func:`tracking`) the worst cases' commanded-vs-measured ZMP RMS during the push."""
     pb = {v: rest for v, *rest in curves["pybullet"]}
     mj = {v: rest for v, *rest in curves["mujoco"]}
+    extra = " cmd-vs-meas RMS in the push x, PyBullet / MuJoCo [mm] | same, y |" if rms else ""
     lines = [f"| {KNOBS[knob][1]} | wc x PyBullet | wc x MuJoCo | wc y PyBullet | wc y MuJoCo | "
-             "(a) PyBullet / MuJoCo | (b) PyBullet / MuJoCo | engines differ > 10 % |",
-             "|---|---|---|---|---|---|---|---|"]
+             "(a) PyBullet / MuJoCo | (b) PyBullet / MuJoCo | engines differ > 10 % |" + extra,
+             "|---|---|---|---|---|---|---|---|" + ("---|---|" if rms else "")]
+
+    def mm(engine: str, v: Any, i: int) -> str:
+        x = (rms or {}).get(engine, {}).get(v, [None, None])[i]
+        return "-" if x is None else f"{x * 1e3:.2f}"
     yn = {True: "yes", False: "no", None: "-"}
     for v in sorted(set(pb) | set(mj), key=lambda x: (isinstance(x, str), x)):
         p, m = pb.get(v), mj.get(v)
@@ -213,7 +234,8 @@ def side_by_side(knob: str, curves: dict[str, list]) -> list[str]:
             cells += [_fmt(p[0][i] if p else None), _fmt(m[0][i] if m else None, rels[ax])]
         lines.append(f"| {v} | " + " | ".join(cells) +
                      f" | {yn[p[1] if p else None]} / {yn[m[1] if m else None]}"
-                     f" | {yn[p[2] if p else None]} / {yn[m[2] if m else None]} | {_diff_cell(rels)} |")
+                     f" | {yn[p[2] if p else None]} / {yn[m[2] if m else None]} | {_diff_cell(rels)} |" +
+                     ("".join(f" {mm('pybullet', v, i)} / {mm('mujoco', v, i)} |" for i in (0, 1)) if rms else ""))
     return lines
 
 
@@ -221,11 +243,16 @@ def _span(s: tuple[float, float] | None) -> str:
     return "-" if s is None else f"{s[0]:.3f}-{s[1]:.3f}"
 
 
-def seed_side_by_side(curves: dict[str, list]) -> list[str]:
+def _unseeded(knob: str) -> str:
+    """The knob a ``*_seeds`` store repeats over seeds (its label names the axis)."""
+    return {"noise_seeds": "noise", "nominal_delay_seeds": "nominal_delay"}.get(knob, knob)
+
+
+def seed_side_by_side(curves: dict[str, list], label: str = "noise [x nominal]") -> list[str]:
     """noise_seeds on both engines: min-max over the seeds per noise scale, (a) and (b) on every
     seed; engines marked where the seed means differ by more than 10 %."""
     red = {e: {s[0]: s for s in seed_curve(c)} for e, c in curves.items()}
-    lines = ["| noise [x nominal] | seeds | wc x PyBullet (min-max) | wc x MuJoCo (min-max) | wc y PyBullet (min-max) | "
+    lines = [f"| {label} | seeds | wc x PyBullet (min-max) | wc x MuJoCo (min-max) | wc y PyBullet (min-max) | "
              "wc y MuJoCo (min-max) | (a) every seed, PyBullet / MuJoCo | (b) every seed, PyBullet / MuJoCo | "
              "engines differ > 10 % (seed means) |", "|---|---|---|---|---|---|---|---|---|"]
     yn = {True: "yes", False: "no", None: "-"}
@@ -236,7 +263,7 @@ def seed_side_by_side(curves: dict[str, list]) -> list[str]:
         cells = []
         for i, ax in enumerate("xy"):
             sp, sm = (p[2][i] if p else None), (m[2][i] if m else None)
-            rels[ax] = _rel(None if sm is None else sum(sm) / 2, None if sp is None else sum(sp) / 2)
+            rels[ax] = _rel(m[5][i] if m else None, p[5][i] if p else None)
             cells += [_span(sp), _mark(rels[ax]) + _span(sm) + _mark(rels[ax])]
         lines.append(f"| {scale} | {', '.join(map(str, seeds))} | " + " | ".join(cells) +
                      f" | {yn[p[3] if p else None]} / {yn[m[3] if m else None]}"
@@ -247,8 +274,8 @@ def seed_side_by_side(curves: dict[str, list]) -> list[str]:
 def margin_of(knob: str, curve: list) -> tuple[str, str]:
     """Criteria (a) and (b) as text: the largest value kept (signed knobs: both sides), or for
     a non-numeric knob the values that keep it."""
-    if knob == "noise_seeds":
-        red = [(s, None, a, b) for s, _, _, a, b in seed_curve(curve)]
+    if knob.endswith("_seeds"):
+        red = [(s, None, a, b) for s, _, _, a, b, _ in seed_curve(curve)]
         return tuple(str(largest(red, i, True)) for i in (0, 1))  # type: ignore[return-value]
     if not all(isinstance(v, (int, float)) for v, *_ in curve):
         return tuple(", ".join(str(v) for v, *ok in curve if ok[i + 1]) or "none" for i in (0, 1))  # type: ignore
@@ -267,8 +294,9 @@ def margin_of(knob: str, curve: list) -> tuple[str, str]:
 def target_table(rows_by_target: dict[str, list[dict]]) -> list[str]:
     """The nominal-profile targets per engine over the seeds: per-seed values, min-max, met on
     every seed; MuJoCo's seed mean against PyBullet's, marked above 10 %."""
-    lines = ["| target | engine | seeds | per seed | min-max | min margin [mm] (min-max) | fell (any seed) | "
-             "met on every seed | MuJoCo vs PyBullet (seed means) |", "|---|---|---|---|---|---|---|---|---|"]
+    lines = ["| target | engine | seeds | per seed | min-max | peak / sigma x; y (min-max) | min margin [mm] (min-max) | "
+             "fell (any seed) | met on every seed | MuJoCo vs PyBullet (seed means) |",
+             "|---|---|---|---|---|---|---|---|---|---|"]
     for target, rows in rows_by_target.items():
         groups: dict = {}
         for r in rows:
@@ -297,14 +325,24 @@ def target_table(rows_by_target: dict[str, list[dict]]) -> list[str]:
                     met = [not r["fell"] for r in rs]
                     fmt = "{:.3f}"
                 means[engine] = sum(vals) / len(vals)
-                rel = _rel(means.get("mujoco"), means.get("pybullet")) if engine == "mujoco" else None
+                for ax in ([axis] if target == "rectangle" else ["x"] if target == "stand" else []):
+                    means[(engine, ax)] = sum(peak_ratio(r, ax) for r in rs) / len(rs)
+                compare = "-"
+                if engine == "mujoco" and "pybullet" in means:
+                    rel = _rel(means["mujoco"], means["pybullet"])
+                    compare = f"{_mark(rel)}{rel * 100:+.1f} %{_mark(rel)}"
+                    for key in [k for k in means if isinstance(k, tuple) and k[0] == "mujoco"]:
+                        rel_p = _rel(means[key], means.get(("pybullet", key[1])))
+                        if rel_p is not None:
+                            compare += f"; peak {key[1]} {_mark(rel_p)}{rel_p * 100:+.1f} %{_mark(rel_p)}"
                 margins = [r["min_support_margin_m"] * 1e3 for r in rs]
+                peaks = "; ".join(_span((min(p), max(p))) for p in ([peak_ratio(r, ax) for r in rs] for ax in "xy"))
                 lines.append(
                     f"| {TARGETS[target]}, {name} | {engine} | {', '.join(str(r['seed']) for r in rs)} | "
                     f"{', '.join(fmt.format(v) for v in vals)} | {fmt.format(min(vals))}-{fmt.format(max(vals))} | "
+                    f"{peaks} | "
                     f"{min(margins):.1f}-{max(margins):.1f} | {'yes' if any(r['fell'] for r in rs) else 'no'} | "
-                    f"{'yes' if all(met) else 'no'} | "
-                    f"{'-' if rel is None else f'{_mark(rel)}{rel * 100:+.1f} %{_mark(rel)}'} |")
+                    f"{'yes' if all(met) else 'no'} | {compare} |")
     return lines
 
 
@@ -314,7 +352,11 @@ def store_provenance(rows: list[dict]) -> str:
     commits = sorted({(r.get("code_git_commit") or "?")[:12] for r in rows})
     times = sorted(str(r["finished_at_utc"])[:16] for r in rows if r.get("finished_at_utc") is not None)
     span = f", finished {times[0]}-{times[-1][11:]} UTC" if times else ""
-    return f"(engine {', '.join(engines)}; code {', '.join(commits)}{span}; {len(rows)} rows)"
+    pb = [r for r in rows if (r.get("engine") or "pybullet") == "pybullet"]
+    anchors = sorted({"not recorded (before the key)" if r.get("sim.friction_anchor") is None
+                      else ("on" if r["sim.friction_anchor"] else "off") for r in pb})
+    anchor = f"; PyBullet friction anchor {', '.join(anchors)}" if pb else ""
+    return f"(engine {', '.join(engines)}; code {', '.join(commits)}{span}{anchor}; {len(rows)} rows)"
 
 
 def _plot_engines(knob: str, curves: dict[str, list], png_dir: Path) -> Path:
@@ -328,14 +370,14 @@ def _plot_engines(knob: str, curves: dict[str, list], png_dir: Path) -> Path:
     colors = {"x": "tab:blue", "y": "tab:orange"}
     for engine, curve in curves.items():
         style, shift = styles[engine]
-        if knob == "noise_seeds":
+        if knob.endswith("_seeds"):
             red = seed_curve(curve)
             xs = [s[0] * (1 + 0.02 * (shift - 0.5)) for s in red]
             for i, name in enumerate("xy"):
                 lo = [s[2][i][0] for s in red]
                 hi = [s[2][i][1] for s in red]
-                mid = [(a + b) / 2 for a, b in zip(lo, hi)]
-                ax.errorbar(xs, mid, yerr=[[m - a for m, a in zip(mid, lo)], [b - m for m, b in zip(mid, hi)]],
+                mid = [s[5][i] for s in red]
+                ax.errorbar(xs, mid, yerr=[[max(0.0, m - a) for m, a in zip(mid, lo)], [max(0.0, b - m) for m, b in zip(mid, hi)]],
                             fmt=style, color=colors[name], capsize=3, label=f"{engine}, wc {name} (seed min-max)")
         else:
             xs = [v for v, *_ in curve]
@@ -343,7 +385,7 @@ def _plot_engines(knob: str, curves: dict[str, list], png_dir: Path) -> Path:
                 ax.plot(xs, [p[i] if p[i] is not None else float("nan") for _, p, *_ in curve], style,
                         color=colors[name], label=f"{engine}, 0.9 gamma worst case {name}")
     ax.axhline(1.0, color="k", lw=0.8, ls=":")
-    ax.set_xlabel(KNOBS[knob][1])
+    ax.set_xlabel(KNOBS[_unseeded(knob)][1])
     ax.set_ylabel("peak ZMP error / sigma")
     ax.legend(fontsize=7)
     fig.tight_layout()
@@ -392,6 +434,7 @@ def main() -> None:
     summary: list[tuple[str, str, tuple[str, str]]] = []
     for knob in KNOBS:
         curves: dict[str, list] = {}
+        rms: dict[str, dict] = {}
         for engine, suffix in ENGINES:
             d = root / f"realism_{knob}{suffix}"
             if not (d / "results.parquet").exists():
@@ -401,15 +444,16 @@ def main() -> None:
             label = KNOBS[knob][1] + (", MuJoCo" if suffix else "")
             lines, curve = table(knob, rows, label)
             curves[engine] = curve
+            rms[engine] = tracking(knob, rows)
             print(f"\n### {knob}{suffix}\n\n{store_provenance(rows)}\n")
             print("\n".join(lines))
             numeric = all(isinstance(v, (int, float)) for v, *_ in curve)
             if numeric and not knob.startswith("com_offset"):
                 print(f"\nlargest value keeping (a): {largest(curve, 0, True)}; (b): {largest(curve, 1, True)}")
-            if knob == "noise_seeds":
-                print("\n| noise [x nominal] | seeds | wc x peak / sigma_x (min-max) | wc y peak / sigma_y (min-max) | "
+            if knob.endswith("_seeds"):
+                print(f"\n| {KNOBS[_unseeded(knob)][1]} | seeds | wc x peak / sigma_x (min-max) | wc y peak / sigma_y (min-max) | "
                       "(a) on every seed | (b) on every seed |\n|---|---|---|---|---|---|")
-                for scale, seeds, spans, ok_a, ok_b in seed_curve(curve):
+                for scale, seeds, spans, ok_a, ok_b, _ in seed_curve(curve):
                     print(f"| {scale} | {', '.join(map(str, seeds))} | {_span(spans[0])} | {_span(spans[1])} | "
                           f"{'yes' if ok_a else 'no'} | {'yes' if ok_b else 'no'} |")
             summary.append((knob, engine, margin_of(knob, curve)))
@@ -417,8 +461,9 @@ def main() -> None:
                 _plot_one(knob, f"realism_{knob}{suffix}", curve, Path(a.png))
         if len(curves) == 2:
             print(f"\n### {knob}: PyBullet and MuJoCo\n")
-            print("\n".join(seed_side_by_side(curves) if knob == "noise_seeds" else side_by_side(knob, curves)))
-            if a.png and (knob == "noise_seeds" or all(isinstance(v, (int, float)) for v, *_ in curves["pybullet"])):
+            print("\n".join(seed_side_by_side(curves, KNOBS[_unseeded(knob)][1]) if knob.endswith("_seeds")
+                             else side_by_side(knob, curves, rms)))
+            if a.png and (knob.endswith("_seeds") or all(isinstance(v, (int, float)) for v, *_ in curves["pybullet"])):
                 _plot_engines(knob, curves, Path(a.png))
     if summary:
         print("\n### margins per engine\n\n| knob | engine | (a) largest value | (b) largest value |\n|---|---|---|---|")

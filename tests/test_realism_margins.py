@@ -9,6 +9,7 @@ import sys
 from contextlib import redirect_stdout
 from pathlib import Path
 
+import numpy as np
 import pytest
 
 from wholebody.campaign.store import ResultStore, read_results
@@ -110,6 +111,7 @@ def test_seed_spread_and_engine_side_by_side(rm):
     red = rm.seed_curve(pb)
     assert red[0][1] == [0, 1, 2]
     assert red[0][2][0] == pytest.approx((0.85, 0.87)) and red[0][2][1] == pytest.approx((0.84, 0.86))
+    assert red[0][5] == pytest.approx([0.86, 0.85])
     line = rm.seed_side_by_side({"pybullet": pb, "mujoco": mj})[2]
     # x means 0.86 vs 0.96: +11.6 % marked; y 0.85 vs 0.87: +2.4 % not; (a) fails on MuJoCo's seed 2
     assert "| **0.950-0.970** |" in line and "| 0.870-0.870 |" in line
@@ -127,9 +129,9 @@ def test_targets_table(rm):
                              **_flat(_summary(engine, 0.58, 0.01, seed=s, rms_m=rms[s]))))
     lines = rm.target_table({"rectangle": rows})
     pb_line, mj_line = lines[2], lines[3]
-    assert "| pybullet | 0, 1, 2 | 3.90, 4.10, 4.00 | 3.90-4.10 |" in pb_line and pb_line.endswith("| no | no | - |")
+    assert "| pybullet | 0, 1, 2 | 3.90, 4.10, 4.00 | 3.90-4.10 | 0.580-0.580; 0.010-0.010 |" in pb_line and pb_line.endswith("| no | no | - |")
     # MuJoCo: seed 1 is over 3 mm (not met on every seed); mean 3.0 vs 4.0 mm: -25 % marked
-    assert "| mujoco | 0, 1, 2 | 2.90, 3.10, 3.00 |" in mj_line and mj_line.endswith("| no | no | **-25.0 %** |")
+    assert "| mujoco | 0, 1, 2 | 2.90, 3.10, 3.00 |" in mj_line and mj_line.endswith("| no | no | **-25.0 %**; peak x +0.0 % |")
 
 
 def test_main_on_stores_both_engines(rm, tmp_path, monkeypatch):
@@ -160,7 +162,7 @@ def test_wrong_engine_in_store_is_an_error(rm, tmp_path, monkeypatch):
 CAMPAIGNS = Path(__file__).resolve().parents[1] / "scripts" / "campaigns"
 
 
-@pytest.mark.parametrize("knob", ["noise_seeds", "com_offset", "payload", "model_scale"])
+@pytest.mark.parametrize("knob", ["noise_seeds", "com_offset", "payload", "model_scale", "nominal_delay_seeds"])
 def test_mujoco_campaigns_are_the_pybullet_cases_on_mujoco(knob):
     from wholebody.campaign.case import expand
     from wholebody.campaign.spec import load_campaign
@@ -189,3 +191,46 @@ def test_target_seed_campaigns_hold_the_target_scenarios():
         for name in names:  # seed 0 on PyBullet is the scenario file itself
             data = load_yaml((scenarios / f"{name}.yaml").read_text())
             assert case_id(scenario_to_dict(validate_scenario(data))) in ids
+
+
+def test_peak_split_on_a_synthetic_series():
+    spec = importlib.util.spec_from_file_location("realism_peak_split", SCRIPT.parent / "realism_peak_split.py")
+    mod = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(mod)
+    n = 2000
+    t = np.arange(n) * 0.001
+    mu = np.zeros(n)
+    u = np.where((t >= 0.5) & (t < 1.0), 0.04 * np.sin(np.pi * (t - 0.5) / 0.5) ** 2, 0.0)  # a smooth 0.5 s bump
+    z = u + 0.002 * np.sin(2 * np.pi * 100 * t) * (t > 1.1)  # a 100 Hz, 2 mm ringing after the push
+    z[1050] = 0.05  # the peak: 50 mm measured, command 0 there
+    force = np.zeros((n, 3))
+    force[(t >= 0.5) & (t < 1.0), 1] = 80.0
+    ts = {"time_s": t, "zmp_contacts_m": np.stack([0 * t, z], 1), "zmp_ref_m": np.stack([0 * t, mu], 1),
+          "zmp_cmd_m": np.stack([0 * t, u], 1), "push_force_n": force}
+    s = mod.peak_split(ts, "y", 0.055)
+    assert s["t_peak_s"] == pytest.approx(1.05) and s["peak_over_sigma"] == pytest.approx(0.05 / 0.055)
+    assert s["u_minus_mu_m"] == 0.0 and s["meas_minus_u_m"] == pytest.approx(0.05)
+    assert s["peak_abs_u_minus_mu_m"] == pytest.approx(0.04)
+    assert s["hf_rms_after_m"] == pytest.approx(0.002 / np.sqrt(2), rel=0.05)  # sine RMS, the 20 Hz high-pass passes it
+    assert s["hf_rms_push_m"] < 2e-4  # the bump is below 20 Hz
+    assert s["onset_max_abs_meas_minus_u_m"] == 0.0  # z = u in the first 0.1 s of the push
+    assert s["end_max_abs_meas_minus_u_m"] == pytest.approx(0.05)  # the peak sample, 50 ms after the end
+
+
+def test_noise_seed_curve_plots_with_equal_seeds(rm, tmp_path):
+    # scale 0 draws nothing: three equal peaks, whose float mean may sit an ulp above their max
+    curve = {e: [((0.0, s), [0.1 + 0.2, 0.3], True, True) for s in range(3)] +
+             [((1.0, s), [0.85 + 0.01 * s, 0.86], True, True) for s in range(3)] for e in ("pybullet", "mujoco")}
+    out = rm._plot_engines("noise_seeds", curve, tmp_path)
+    assert out.name == "margin_noise_seeds_engines.png" and out.stat().st_size > 1000
+
+
+def test_seed_campaigns_hold_their_seed_zero_knob_cases():
+    from wholebody.campaign.case import expand
+    from wholebody.campaign.spec import load_campaign
+
+    for seeded, knob in (("nominal_delay_seeds", "nominal_delay"), ("noise_seeds", "noise")):
+        ids = {c.case_id for c in expand(load_campaign(CAMPAIGNS / f"realism_{seeded}.yaml"))}
+        base = {c.case_id: c for c in expand(load_campaign(CAMPAIGNS / f"realism_{knob}.yaml"))}
+        kept = {cid for cid, c in base.items() if c.scenario.get("sensing", {}).get("delay_ms", 0) != 20}
+        assert kept and kept <= ids  # seed 0 of the seeded campaign is the knob's own case (same id)
