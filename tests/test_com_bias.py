@@ -117,7 +117,7 @@ def test_the_new_realism_campaigns_expand():
     mj = expand(load_campaign(root / "realism_delay_mujoco.yaml"))
     assert len(mj) == 18 and {c.model().engine for c in mj} == {"mujoco"}  # 3 pushes x 6 delays
     seeds = expand(load_campaign(root / "realism_noise_seeds.yaml"))
-    assert len({c.case_id for c in seeds}) == 27 and {c.model().seed for c in seeds} == {0, 1, 2}
+    assert len({c.case_id for c in seeds}) == 36 and {c.model().seed for c in seeds} == {0, 1, 2}  # 3 pushes x 4 scales x 3 seeds
     for name, init in (("realism_com_offset_estimate.yaml", True), ("realism_com_offset_integrator.yaml", False)):
         cases = expand(load_campaign(root / name))
         assert len(cases) == 18
