@@ -282,6 +282,8 @@ def test_fast_init_builds_the_same_frozen_dataclass():
 
 def test_mujoco_read_equals_the_per_element_code():
     pytest.importorskip("mujoco")
+    import pinocchio as pin
+
     from wholebody.body.model import load_robot_model
     from wholebody.sim.engines import default_settings
     from wholebody.sim.mujoco_backend import MuJoCoBackend
@@ -302,11 +304,15 @@ def test_mujoco_read_equals_the_per_element_code():
             w, x, y, z = -w, -x, -y, -z
         q_ref, v_ref = np.zeros(model.nq), np.zeros(model.nv)
         q_ref[:7] = (p0, p1, p2, x, y, z, w)
-        v_ref[:3] = b._root_xmat.T @ qvel[:3]
+        # the base's linear velocity in the frame of the NEW orientation (pinocchio's rotation of
+        # the quaternion in q; d.xmat after mj_step is still the pre-integration one)
+        R = pin.Quaternion(w, x, y, z).toRotationMatrix()
+        v_ref[:3] = R.T @ qvel[:3]
         v_ref[3:6] = qvel[3:6]
         q_ref[b.pin_q_indices] = qpos[b.mj_q_indices]
         v_ref[b.pin_v_indices] = qvel[b.mj_v_indices]
-        assert np.array_equal(q, q_ref) and np.array_equal(v, v_ref)
+        assert np.array_equal(q, q_ref) and np.array_equal(v[3:], v_ref[3:])
+        np.testing.assert_allclose(v[:3], v_ref[:3], rtol=0.0, atol=1e-15)
         b.step()
 
 

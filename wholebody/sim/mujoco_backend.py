@@ -109,7 +109,11 @@ class MuJoCoBackend:
         m, d, mujoco = self.m, self.d, self.mujoco
         self._qpos, self._qvel, self._ctrl = d.qpos, d.qvel, d.ctrl
         self._xipos, self._xfrc = d.xipos, d.xfrc_applied
-        self._root_xmat = d.xmat[self.root_body].reshape(3, 3)
+        # the base orientation of the NEW configuration (d.xmat is still the pre-integration one
+        # after mj_step): R of qpos[3:7], refreshed by read() before it rotates the base velocity
+        self._root_rot9 = np.zeros(9)
+        self._root_rot = self._root_rot9.reshape(3, 3)
+        self._quat2mat = mujoco.mju_quat2Mat
         contiguous = bool(np.all(np.diff(self.pin_q_indices) == 1) and np.all(np.diff(self.pin_v_indices) == 1))
         self._pin_q_slice = slice(int(self.pin_q_indices[0]), int(self.pin_q_indices[-1]) + 1) if contiguous else None
         self._pin_v_slice = slice(int(self.pin_v_indices[0]), int(self.pin_v_indices[-1]) + 1) if contiguous else None
@@ -219,14 +223,16 @@ class MuJoCoBackend:
             qpos.take(self._q_take, out=q_out, mode="clip")  # valid indices: clip = raise, unbuffered
             if q_out[6] < 0.0:
                 np.negative(q_out[3:7], out=q_out[3:7])
-            v_out[:3] = self._root_xmat.T @ qvel[:3]
+            self._quat2mat(self._root_rot9, qpos[3:7])
+            v_out[:3] = self._root_rot.T @ qvel[:3]
             qvel.take(self._v_take, out=v_out[3:], mode="clip")
             return
         p0, p1, p2, w, x, y, z = qpos[:7].tolist()
         if w < 0.0:
             w, x, y, z = -w, -x, -y, -z
         q_out[:7] = (p0, p1, p2, x, y, z, w)
-        v_out[:3] = self._root_xmat.T @ qvel[:3]
+        self._quat2mat(self._root_rot9, qpos[3:7])
+        v_out[:3] = self._root_rot.T @ qvel[:3]
         v_out[3:6] = qvel[3:6]
         if self._pin_q_slice is not None:  # pinocchio's joints in one block: take into it, no temporary
             qpos.take(self.mj_q_indices, out=q_out[self._pin_q_slice])
