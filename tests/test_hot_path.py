@@ -364,3 +364,96 @@ def test_a_law_put_in_the_controllers_place_gets_zmp_command_every_step():
     finally:
         plain.close()
         wrapped.close()
+
+
+def test_inner_loop_step_observes_like_observe():
+    """ZmpInnerLoop.step hands its float ZMP to the observer (fourth speed pass): the same f_hat,
+    step by step (==), as observe() on the same inputs, a ZMP lost (NaN) on some steps included."""
+    from wholebody.control.inner_loop import InnerLoopGains, ZmpInnerLoop
+
+    rng = np.random.default_rng(4)
+    loop, twin = (ZmpInnerLoop(InnerLoopGains(), 90.27, 3.6, 1e-3) for _ in range(2))
+    for lp in (loop, twin):
+        lp.reset(np.zeros(2), np.zeros(2))
+    square = np.array([[0.1, 0.1], [-0.1, 0.1], [-0.1, -0.1], [0.1, -0.1]])
+    for k in range(300):
+        p = rng.normal(0.0, 0.03, 2) if k % 37 else np.array([math.nan, math.nan])
+        c, cd, u = rng.normal(0.0, 0.02, 2), rng.normal(0.0, 0.1, 2), rng.normal(0.0, 0.03, 2)
+        out = loop.step(u, p, c, cd, square)
+        assert np.array_equal(out.force_hat_in_world_n, twin.observe(p, c, cd))
+    assert np.any(loop.f_hat != 0.0)
+
+
+def test_zmp_filter_on_floats_keeps_the_nan_pass_through():
+    """The ZMP filter's finiteness test on floats (fourth speed pass): a NaN ZMP is handed back
+    as it came, a finite one filtered as before (the 2-vector update, ==)."""
+    from wholebody.control.zmp_filter import ZmpFilterConfig, ZmpLowPass
+
+    f = ZmpLowPass(ZmpFilterConfig(zmp_lowpass_hz=50.0), 1e-3)
+    alpha = f.alpha
+    assert 0.0 < alpha < 1.0
+    nan = np.array([math.nan, 0.1])
+    got = f(nan)
+    assert np.isnan(got[0]) and got[1] == 0.1 and f._state is None
+    state = None
+    for p in np.random.default_rng(5).normal(0.0, 0.05, (50, 2)):
+        state = p.copy() if state is None else state + alpha * (p - state)
+        assert np.array_equal(f(p), state)
+    assert f(np.array([0.0, math.inf]))[1] == math.inf and np.array_equal(f._state, state)
+
+
+def test_runner_push_rows_equal_the_per_step_writes():
+    """TalosRun's pushes (fourth speed pass): the steps a push is applied at are those where its
+    sample is not (0, 0, 0) (the former per-step test of f[0], f[1], f[2]), and the recorded
+    push_force_n, filled from push_total at the start, equals what the per-step write stored
+    (push_total where any push acts, zeros elsewhere)."""
+    pytest.importorskip("mujoco")
+    from wholebody.scenario.loader import load_scenario_text
+    from wholebody.scenario.runner import TalosRun
+
+    text = ("robot: talos\ncontroller: robust\nengine: mujoco\nduration_s: 0.06\npushes:\n"
+            "  - {start_s: 0.01, duration_s: 0.02, force_n: [40.0, 0.0, 0.0], profile: rectangle}\n"
+            "  - {start_s: 0.02, duration_s: 0.02, force_n: [0.0, -30.0, 0.0], profile: half_sine}\n")
+    run = TalosRun(load_scenario_text(text))
+    try:
+        applied = []
+        apply = run.backend.apply_force
+        run.backend.apply_force = lambda f, p, link=None: (applied.append((run.backend.step_count, tuple(f))),
+                                                             apply(f, p, link))
+        for k in range(run.n_steps):
+            run.step(k)
+        expected, rows = [], np.zeros((run.n_steps, 3))
+        for k in range(run.n_steps):
+            if run.push_total[k].any():
+                rows[k] = run.push_total[k]
+            for rp in run.pushes:
+                f = rp.samples_n[k]
+                if not (f[0] == 0.0 and f[1] == 0.0 and f[2] == 0.0):
+                    expected.append((k, tuple(f)))
+        assert applied == expected and len(expected) > 30
+        assert np.array_equal(run.result(1.0).timeseries["push_force_n"], rows)
+    finally:
+        run.close()
+
+
+def test_controller_reference_rows_as_floats_equal_the_array_rows():
+    """The controller reads phi and mu of (5)-(6) from its reference's rows as floats, made once
+    per reference (fourth speed pass): equal (==) to ``ref.com_m[k, :2].tolist()`` and the like at
+    every sample, on a walk (the reference the controller holds at the end of the run)."""
+    pytest.importorskip("mujoco")
+    from wholebody.scenario.loader import load_scenario_text
+    from wholebody.scenario.runner import TalosRun
+
+    run = TalosRun(load_scenario_text("robot: talos\ncontroller: robust\nengine: mujoco\nduration_s: 0.02\n"
+                                      "gait: {type: walk, n_steps: 2, step_length_m: 0.1, step_duration_s: 0.8}\n"))
+    try:
+        for k in range(run.n_steps):
+            run.step(k)
+        c = run.controller
+        ref, com, vel, zmp = c._ref_rows
+        assert ref is c._reference and ref.is_walking and len(com) == len(ref.com_m) and len(zmp) == ref.n
+        for k in range(ref.n):
+            assert com[k] == ref.com_m[k, :2].tolist() and vel[k] == ref.com_vel_mps[k, :2].tolist()
+            assert zmp[k] == ref.zmp_m[k].tolist()
+    finally:
+        run.close()

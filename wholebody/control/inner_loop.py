@@ -219,13 +219,17 @@ class ZmpInnerLoop:
 
     def observe(self, zmp_meas_m: np.ndarray, com_meas_m: np.ndarray, com_vel_meas_mps: np.ndarray) -> np.ndarray:
         """Update and return f_hat from the measured ZMP and CoM state (momentum observer)."""
+        return self._observe(np.asarray(zmp_meas_m, dtype=float)[:2], com_meas_m, com_vel_meas_mps)
+
+    def _observe(self, p: np.ndarray, com_meas_m: np.ndarray, com_vel_meas_mps: np.ndarray) -> np.ndarray:
+        """:meth:`observe` with the measured ZMP already as a float 2-vector ``p`` (step has it)."""
         cd = np.asarray(com_vel_meas_mps, dtype=float)[:2]
-        p = np.asarray(zmp_meas_m, dtype=float)[:2]
-        if self._cd_prev is not None and _finite2(p):
+        p0, p1 = p.tolist()
+        if self._cd_prev is not None and math.isfinite(p0) and math.isfinite(p1):  # _finite2(p)
             # per axis on floats, the operations of the 2-vector expressions
             #   cdd = (cd - cd_prev) / T, f_raw = m (w0^2 (p - c) + cdd), f_hat += alpha (f_raw - f_hat)
             (v0, v1), (q0, q1) = cd.tolist(), self._cd_prev.tolist()
-            (p0, p1), (c0, c1) = p.tolist(), np.asarray(com_meas_m, dtype=float)[:2].tolist()
+            c0, c1 = np.asarray(com_meas_m, dtype=float)[:2].tolist()
             (h0, h1), dt, w2, m, a = self.f_hat.tolist(), self.dt_s, self.omega0**2, self.mass_kg, self._alpha
             r0 = m * (w2 * (p0 - c0) + (v0 - q0) / dt)
             r1 = m * (w2 * (p1 - c1) + (v1 - q1) / dt)
@@ -272,8 +276,8 @@ class ZmpInnerLoop:
                      and polygon.signed_margin(xi, hull) < 0.0)
         if capturing:
             u, _ = polygon.clamp(u_des, self.hull(support_polygon_m, self.gains.capture_margin_m))
-        f_hat = self.observe(zmp_meas_m, com_meas_m, com_vel_meas_mps)
         p = np.asarray(zmp_meas_m, dtype=float)[:2]
+        f_hat = self._observe(p, com_meas_m, com_vel_meas_mps)
         f_push = None if self.force_observer is None else self.force_observer.update(p, f_hat)
         self._time_s += self.dt_s
         # capture guard: once xi leaves the support polygon shrunk by guard_margin_m, yielding

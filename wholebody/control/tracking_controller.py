@@ -198,6 +198,7 @@ class TrackingController:
         self._reference = build_reference(context, state)
         self._cache = ReferenceCache()
         self._last_planned: tuple | None = None  # (reference, sample, planned polygon, its changes)
+        self._ref_rows: tuple | None = None  # (reference, its com_m, com_vel_mps, zmp_m rows as floats)
         if self._polygon_mode is None:
             self._polygon_mode = "planned"
         delay_samples = int(round(float(context.sensing_delay_s) / self.dt_s))
@@ -253,10 +254,14 @@ class TrackingController:
                 stepped = self._maybe_step(k, c, cd, planned, (c0, c1, cd0, cd1))
                 if stepped is not ref:
                     ref, planned = stepped, self._planned_support(stepped, k)
-        (r0, r1), (rd0, rd1) = ref.com_m[k, :2].tolist(), ref.com_vel_mps[k, :2].tolist()
+        rows = self._ref_rows
+        if rows is None or rows[0] is not ref:  # the reference's rows as floats, once per reference
+            rows = self._ref_rows = (ref, ref.com_m[:, :2].tolist(), ref.com_vel_mps[:, :2].tolist(),
+                                     ref.zmp_m.tolist())
+        (r0, r1), (rd0, rd1) = rows[1][k], rows[2][k]  # ref.com_m[k, :2].tolist(), ref.com_vel_mps[k, :2]...
         law = self.law
         if type(law) is TrackingLaw:  # (6) with e = phi - x_hat per axis on floats (zmp_command's operations)
-            mu0, mu1 = ref.zmp_m[k].tolist()
+            mu0, mu1 = rows[3][k]  # ref.zmp_m[k].tolist()
             u_des = law.zmp_command_of_errors(mu0, mu1, (r0 - c0, rd0 - cd0), (r1 - c1, rd1 - cd1))
         else:  # a law put in its place (scripts record or dither zmp_command): the generic call
             x_hat = np.array([[c0, cd0], [c1, cd1]])

@@ -66,7 +66,8 @@ class ZmpLowPass:
 
     def __call__(self, zmp_in_world_m: np.ndarray) -> np.ndarray:
         p = np.asarray(zmp_in_world_m, dtype=float)[:2]
-        if not (math.isfinite(p[0]) and math.isfinite(p[1])):  # np.all(np.isfinite(p)), on floats
+        p0, p1 = p.tolist()
+        if not (math.isfinite(p0) and math.isfinite(p1)):  # np.all(np.isfinite(p)), on floats
             return p
         if self.alpha == 1.0:
             self._state = p.copy()

@@ -343,6 +343,12 @@ class TalosRun:
         for rp in self.pushes:
             self.push_total += rp.samples_n
         self._active = np.any(self.push_total != 0.0, axis=1)
+        # per step as Python lists (a list index is ~4x cheaper than a numpy one): the steps with
+        # a push, and per push the steps where its force is not (0, 0, 0)
+        self._active_list = self._active.tolist()
+        self._push_nonzero = [(rp, np.any(rp.samples_n != 0.0, axis=1).tolist()) for rp in self.pushes]
+        # the rows the loop wrote at each step with a push (zeros elsewhere, as push_total there)
+        self.ts["push_force_n"][:] = self.push_total
         self.onset_points: dict[int, np.ndarray] = {}
         self._com_prev = m0.com_in_world_m
         self.k_end = n_steps
@@ -355,17 +361,16 @@ class TalosRun:
         """Run loop iteration ``k``; False when the run should stop (after a fall)."""
         backend, ts, targets = self.backend, self.ts, self.targets
         # 1. pushes for this step
-        if self._active[k]:
-            for rp in self.pushes:
-                f = rp.samples_n[k]
-                if f[0] == 0.0 and f[1] == 0.0 and f[2] == 0.0:
+        # (push_force_n holds push_total from the start: the per-step write stored the same rows)
+        if self._active_list[k]:
+            for rp, nonzero in self._push_nonzero:
+                if not nonzero[k]:  # f[0] == f[1] == f[2] == 0.0
                     continue
                 point = self._com_prev if rp.push.link is None else backend.link_com_in_world_m(rp.push.link)
-                backend.apply_force(f, point, rp.push.link)
+                backend.apply_force(rp.samples_n[k], point, rp.push.link)
                 ts["push_point_m"][k] = point
                 if rp.index not in self.onset_points:
                     self.onset_points[rp.index] = np.array(point)
-            ts["push_force_n"][k] = self.push_total[k]
         # 2. joint targets
         joints = targets.joint_positions
         if joints is None:

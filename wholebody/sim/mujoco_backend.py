@@ -192,7 +192,11 @@ class MuJoCoBackend:
         f0, f1, f2 = np.asarray(force_in_world_n, dtype=float).tolist()
         x0, x1, x2 = self._xipos[b].tolist()
         p0, p1, p2 = np.asarray(point_in_world_m, dtype=float).tolist()
-        self._xfrc[b] += (f0, f1, f2, *_cross(p0 - x0, p1 - x1, p2 - x2, f0, f1, f2))  # force, torque
+        t0, t1, t2 = _cross(p0 - x0, p1 - x1, p2 - x2, f0, f1, f2)
+        # xfrc[b] += (force, torque), the same float additions on the row's values
+        row = self._xfrc[b]
+        a0, a1, a2, a3, a4, a5 = row.tolist()
+        row[:] = (a0 + f0, a1 + f1, a2 + f2, a3 + t0, a4 + t1, a5 + t2)
         self._pushed.add(b)
 
     def link_index_of(self, link: str) -> int:
