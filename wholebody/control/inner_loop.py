@@ -225,7 +225,7 @@ class ZmpInnerLoop:
         """:meth:`observe` with the measured ZMP already as a float 2-vector ``p`` (step has it)."""
         cd = np.asarray(com_vel_meas_mps, dtype=float)[:2]
         p0, p1 = p.tolist()
-        if self._cd_prev is not None and math.isfinite(p0) and math.isfinite(p1):  # _finite2(p)
+        if self._cd_prev is not None and math.isfinite(p0) and math.isfinite(p1):  # np.all(np.isfinite(p)), on floats
             # per axis on floats, the operations of the 2-vector expressions
             #   cdd = (cd - cd_prev) / T, f_raw = m (w0^2 (p - c) + cdd), f_hat += alpha (f_raw - f_hat)
             (v0, v1), (q0, q1) = cd.tolist(), self._cd_prev.tolist()
@@ -346,11 +346,6 @@ class ZmpInnerLoop:
             guard_active=bool(guard),
             capturing=bool(capturing),
         )
-
-
-def _finite2(p: np.ndarray) -> bool:
-    """``np.all(np.isfinite(p))`` for a 2-vector, on floats (numpy's reduction costs ~3 us per step)."""
-    return math.isfinite(p[0]) and math.isfinite(p[1])
 
 
 def _pair(gain: Any) -> tuple[float, float]:
