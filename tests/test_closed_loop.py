@@ -132,8 +132,9 @@ def test_capture_step_survives_a_rectangle_that_topples_the_rigid_posture():
     n_chatter = round(c["chatter_fraction"] * len(r.timeseries["time_s"]))
     # in the landing bounce: 3 samples with the default friction anchors (contact breaking threshold
     # 0.005; 10 at PyBullet's 0.02, whose stale anchors kick the landing), 3 without anchors;
-    # ~570 before the ZMP low-pass (docs/contact.md)
-    assert n_chatter <= 3
+    # ~570 before the ZMP low-pass (docs/contact.md); the bound sits between the measured 3 and
+    # the two failure modes (10, ~570), not at the measured value
+    assert n_chatter <= 5
     late = r.timeseries["zmp_contacts_m"][r.timeseries["time_s"] >= 2.0]
     assert np.abs(np.diff(late, axis=0)).max() < 1e-3  # was +-150 mm from one ms to the next
     from wholebody.sim.contact_metrics import internal_force_n
