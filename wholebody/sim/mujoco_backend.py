@@ -94,7 +94,6 @@ class MuJoCoBackend:
             for s, fb in self.foot_body.items():
                 if b == fb or m.body_parentid[b] == fb:
                     self._foot_side_of_geom[g] = s
-        self._foot_is_left = {g: s == "left" for g, s in self._foot_side_of_geom.items()}
         self._site = {s: mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_SITE, f"{s}_ankle_ft") for s in SIDES}
         self._force_adr = {s: m.sensor_adr[mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_SENSOR, f"{s}_ankle_force")]
                            for s in SIDES}
@@ -257,31 +256,31 @@ class MuJoCoBackend:
             elif g2 == floor:
                 yield i, c, g1, False
 
-    def foot_contacts(self) -> dict[str, list[tuple[float, float, float, float, tuple]]]:
-        """Contact points between each foot and the floor: per side a list of
-        (x, y, z, normal_force_n, force_on_foot_in_world_n (3-tuple)).
+    def _foot_contact_rows(self) -> Iterator[tuple[str, float, float, float, float, float, float, float]]:
+        """(side, x, y, z, normal_force_n, force on the foot in the world x, y, z) of every
+        foot-floor contact, on floats.
 
         ``mj_contactForce`` gives the force geom1 exerts on geom2 in the contact frame
         (rows of ``contact.frame``: normal from geom1 to geom2, then two tangents); it is
-        the force on the foot when the foot is geom2, its opposite when the foot is geom1."""
-        out: dict[str, list] = {"left": [], "right": []}
+        the force on the foot when the foot is geom2, its opposite when the foot is geom1.
+        With elliptic cones it copies ``efc_force[efc_address : +dim]`` (same bits): the contact
+        arrays are read once and the loop runs on floats (numpy per contact is slower for <= 8;
+        one ``MjContact`` wrapper per contact costs ~4 us)."""
         d = self.d
-        n = d.ncon
-        if n == 0:
-            return out
+        if d.ncon == 0:
+            return
         floor, sides = self.floor_geom, self._foot_side_of_geom
-        con = d.contact  # the contact arrays at once (one wrapper per contact costs ~4 us)
+        con = d.contact
         efc = None
         if self._elliptic:
-            # elliptic cones: mj_contactForce copies efc_force[efc_address : +dim] (same bits); read
-            # the contact arrays once and loop on floats (numpy per contact is slower for <= 8)
             dims, adrs = con.dim.tolist(), con.efc_address.tolist()
             if min(dims) == 3 and min(adrs) >= 0:
                 efc = d.efc_force.tolist()
-        w = self._wrench
-        contact_force, m = self._contact_force, self.m
-        frames, positions = con.frame.tolist(), con.pos.tolist()
-        for i, (g1, g2) in enumerate(con.geom.tolist()):
+        if efc is None:
+            adrs = range(d.ncon)  # (the contact index for mj_contactForce)
+        w, contact_force, m = self._wrench, self._contact_force, self.m
+        for i, (g1, g2), a, (f00, f01, f02, f10, f11, f12, f20, f21, f22), (x, y, z) in zip(
+                range(d.ncon), con.geom.tolist(), adrs, con.frame.tolist(), con.pos.tolist()):
             if g1 == floor:
                 g, sign = g2, 1.0
             elif g2 == floor:
@@ -292,17 +291,19 @@ class MuJoCoBackend:
             if side is None:
                 continue
             if efc is not None:
-                a = adrs[i]
                 fn, t1, t2 = efc[a], efc[a + 1], efc[a + 2]
             else:
                 contact_force(m, d, i, w)
                 fn, t1, t2 = w[:3].tolist()
-            fr = frames[i]
-            f = (sign * (fn * fr[0] + t1 * fr[3] + t2 * fr[6]),
-                 sign * (fn * fr[1] + t1 * fr[4] + t2 * fr[7]),
-                 sign * (fn * fr[2] + t1 * fr[5] + t2 * fr[8]))
-            x, y, z = positions[i]
-            out[side].append((x, y, z, fn, f))
+            yield (side, x, y, z, fn, sign * (fn * f00 + t1 * f10 + t2 * f20),
+                   sign * (fn * f01 + t1 * f11 + t2 * f21), sign * (fn * f02 + t1 * f12 + t2 * f22))
+
+    def foot_contacts(self) -> dict[str, list[tuple[float, float, float, float, tuple]]]:
+        """Contact points between each foot and the floor: per side a list of
+        (x, y, z, normal_force_n, force_on_foot_in_world_n (3-tuple)) (:meth:`_foot_contact_rows`)."""
+        out: dict[str, list] = {"left": [], "right": []}
+        for side, x, y, z, fn, fx, fy, fz in self._foot_contact_rows():
+            out[side].append((x, y, z, fn, (fx, fy, fz)))
         return out
 
     def foot_contact_wrenches(self) -> dict[str, tuple[float, float, float, tuple[float, float, float]]]:
@@ -310,50 +311,23 @@ class MuJoCoBackend:
         (normal force, CoP x, y, total force on the foot in the world), in one pass over the
         contacts without building the point lists: the same float operations in the same order
         (``tests/test_hot_path.py`` checks ``==``)."""
-        d = self.d
         lz = lsx = lsy = lfx = lfy = lfz = 0.0
         rz = rsx = rsy = rfx = rfy = rfz = 0.0
-        if d.ncon:
-            floor, left_of = self.floor_geom, self._foot_is_left
-            con = d.contact
-            efc = None
-            if self._elliptic:  # see foot_contacts: efc_force at efc_address is mj_contactForce's copy
-                dims, adrs = con.dim.tolist(), con.efc_address.tolist()
-                if min(dims) == 3 and min(adrs) >= 0:
-                    efc = d.efc_force.tolist()
-            if efc is None:
-                adrs = range(d.ncon)  # (the contact index for mj_contactForce)
-            w, contact_force, m = self._wrench, self._contact_force, self.m
-            for i, (g1, g2), a, (f00, f01, f02, f10, f11, f12, f20, f21, f22), (x, y, _) in zip(
-                    range(d.ncon), con.geom.tolist(), adrs, con.frame.tolist(), con.pos.tolist()):
-                if g1 == floor:
-                    g, sign = g2, 1.0
-                elif g2 == floor:
-                    g, sign = g1, -1.0
-                else:
-                    continue
-                left = left_of.get(g)
-                if left is None:
-                    continue
-                if efc is not None:
-                    fn, t1, t2 = efc[a], efc[a + 1], efc[a + 2]
-                else:
-                    contact_force(m, d, i, w)
-                    fn, t1, t2 = w[:3].tolist()
-                if left:
-                    lz += fn
-                    lsx += fn * x
-                    lsy += fn * y
-                    lfx += sign * (fn * f00 + t1 * f10 + t2 * f20)
-                    lfy += sign * (fn * f01 + t1 * f11 + t2 * f21)
-                    lfz += sign * (fn * f02 + t1 * f12 + t2 * f22)
-                else:
-                    rz += fn
-                    rsx += fn * x
-                    rsy += fn * y
-                    rfx += sign * (fn * f00 + t1 * f10 + t2 * f20)
-                    rfy += sign * (fn * f01 + t1 * f11 + t2 * f21)
-                    rfz += sign * (fn * f02 + t1 * f12 + t2 * f22)
+        for side, x, y, _, fn, fx, fy, fz in self._foot_contact_rows():
+            if side == "left":
+                lz += fn
+                lsx += fn * x
+                lsy += fn * y
+                lfx += fx
+                lfy += fy
+                lfz += fz
+            else:
+                rz += fn
+                rsx += fn * x
+                rsy += fn * y
+                rfx += fx
+                rfy += fy
+                rfz += fz
         nan = math.nan
         return {"left": (0.0, nan, nan, (lfx, lfy, lfz)) if lz <= 0.0 else (lz, lsx / lz, lsy / lz, (lfx, lfy, lfz)),
                 "right": (0.0, nan, nan, (rfx, rfy, rfz)) if rz <= 0.0 else (rz, rsx / rz, rsy / rz, (rfx, rfy, rfz))}
