@@ -33,14 +33,8 @@ def run_with_plan(text: str, options: dict):
     """``run_scenario`` of a Talos scenario, plus the controller's planned contact flags."""
     run = TalosRun(load_scenario_text(text), controller_options=options or None,
                    sim_settings=replace(SimSettings(), **SIM) if SIM else None)
-    try:
-        for k in range(run.n_steps):
-            if not run.step(k):
-                break
-        return run.result(0.0), getattr(run.controller, "planned_contact", None), float(
-            run.params.mass_kg * run.settings.gravity_mps2)
-    finally:
-        run.close()
+    return run.run_to_end(), getattr(run.controller, "planned_contact", None), float(
+        run.params.mass_kg * run.settings.gravity_mps2)
 
 
 def growth(ts: dict) -> str:

@@ -20,7 +20,6 @@ Law (6): u = mu - K (phi - x_hat), per axis K = (K_p, K_v); for hinf1 K_x = (90.
 from __future__ import annotations
 
 import argparse
-import time
 
 import numpy as np
 
@@ -94,14 +93,7 @@ def measure(controller: str, engine: str, sim_overrides: dict | None = None) -> 
     run = TalosRun(load_scenario_text(SCENARIO.format(controller=controller, engine=engine)), sim_settings=settings)
     law = _RecordingLaw(run.controller.law)
     run.controller.law = law
-    try:
-        t0 = time.perf_counter()
-        for k in range(run.n_steps):
-            if not run.step(k):
-                break
-        result = run.result(time.perf_counter() - t0)
-    finally:
-        run.close()
+    result = run.run_to_end()
     dt = run.dt
     K = np.array(run.controller.design.law.K_x)
     phi = np.array([r[1][0] for r in law.rows])

@@ -329,14 +329,7 @@ def dithered_run(engine: str, where: str, axis: int, dither, walk: bool, duratio
         run.controller.law = _DitheredLaw()
     elif dither is not None:
         raise ValueError(f"where must be 'com' or 'zmp', not {where!r}")
-    try:
-        for k in range(run.n_steps):
-            if not run.step(k):
-                break
-        result = run.result(0.0)
-    finally:
-        run.close()
-    return result.timeseries
+    return run.run_to_end().timeseries
 
 
 def support_phase_masks(ts: dict, start_s: float) -> dict:
@@ -428,13 +421,7 @@ def force_step_run(engine: str, axis: int, force_n: float, start_s: float = 1.0,
         step()
 
     backend.step = pushed_step
-    try:
-        for k in range(run.n_steps):
-            if not run.step(k):
-                break
-        return run.result(0.0).timeseries
-    finally:
-        run.close()
+    return run.run_to_end().timeseries
 
 
 def unit_step_response(engine: str, axis: int, force_n: float = 10.0, start_s: float = 1.0,

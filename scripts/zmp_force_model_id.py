@@ -61,13 +61,7 @@ def _run(engine: str, duration_s: float, push_axis: str | None, dither_m: float 
     run = TalosRun(sc)
     if dither_m > 0:
         run.controller = _Dither(run.controller, dither_m, seed=3, start=100)
-    try:
-        for k in range(run.n_steps):
-            if not run.step(k):
-                break
-        return run.result(0.0).timeseries
-    finally:
-        run.close()
+    return run.run_to_end().timeseries
 
 
 def step_response(ts: dict, axis: int, taps: int) -> np.ndarray:

@@ -248,20 +248,7 @@ def run_talos_scenario(scenario: Scenario, *, progress: bool = False, sim_settin
     scenario's and reported in the summary's ``controller_options``."""
     run = TalosRun(scenario, sim_settings=sim_settings, stop_after_fall_s=stop_after_fall_s,
                    controller_options=controller_options)
-    try:
-        bar = _progress_bar(progress and scenario.duration_s > 2.0, run.n_steps)
-        t_wall = time.perf_counter()
-        for k in range(run.n_steps):
-            if not run.step(k):
-                break
-            if bar is not None and k % 100 == 99:
-                bar.update(100)
-        wall_s = time.perf_counter() - t_wall
-        if bar is not None:
-            bar.close()
-        return run.result(wall_s)
-    finally:
-        run.close()
+    return run.run_to_end(progress=progress)
 
 
 class TalosRun:
@@ -399,6 +386,26 @@ class TalosRun:
         # 4. controller
         self.targets = self.controller.step(self.sensing.step(m, _measured_state))
         return True
+
+    def run_to_end(self, *, progress: bool = False) -> RunResult:
+        """Step from sample 0 until the run ends (the duration, or a fall and its
+        ``stop_after_fall_s``), close the simulator and return the result with the loop's wall
+        time: :func:`run_talos_scenario`'s loop, for callers that change the run before it starts
+        (a recording or dithered law, a push hook on the backend)."""
+        try:
+            bar = _progress_bar(progress and self.scenario.duration_s > 2.0, self.n_steps)
+            t_wall = time.perf_counter()
+            for k in range(self.n_steps):
+                if not self.step(k):
+                    break
+                if bar is not None and k % 100 == 99:
+                    bar.update(100)
+            wall_s = time.perf_counter() - t_wall
+            if bar is not None:
+                bar.close()
+            return self.result(wall_s)
+        finally:
+            self.close()
 
     def result(self, wall_s: float) -> RunResult:
         # the packed channels are strided views: the result holds contiguous copies (same values)
