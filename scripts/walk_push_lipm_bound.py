@@ -81,7 +81,7 @@ def _full_body(options: dict, lipm_z: np.ndarray) -> None:
 
     scenario = load_scenario(SCENARIO)
     runs = {}
-    for name, sc in (("push", scenario), ("no push", scenario.model_copy(update={"pushes": []}))):
+    for name, sc in (("push", scenario), ("no push", scenario.model_copy(update={"pushes": ()}))):
         r = TalosRun(sc, controller_options=options or None).run_to_end()
         ts = r.timeseries
         runs[name] = (ts["zmp_contacts_m"][:, 1] - ts["zmp_ref_m"][:, 1],
@@ -104,8 +104,9 @@ def _full_body(options: dict, lipm_z: np.ndarray) -> None:
     krc = int(np.nanargmax(np.abs(rc)))
     print(f"  commanded push response (u - mu with minus without the push): peak {abs(rc[krc]) * 1e3:.2f} mm = "
           f"{abs(rc[krc]) / sigma:.3f} sigma_y at {t[krc]:.3f} s (LIPM there {lz[krc] * 1e3:+.2f} mm)")
-    q = np.nanmax(np.abs(e_q))
-    print(f"  walk without push: peak {q * 1e3:.2f} mm = {q / sigma:.3f} sigma_y; at the push onset (3.7 s) "
+    kq = int(np.nanargmax(np.abs(e_q)))
+    q = abs(e_q[kq])
+    print(f"  walk without push: peak {q * 1e3:.2f} mm = {q / sigma:.3f} sigma_y at {t[kq]:.3f} s; at the push onset (3.7 s) "
           f"{e_q[3700] * 1e3:+.2f} mm")
 
 
@@ -122,7 +123,7 @@ def main() -> None:
           f"{r['peak_walk_push_m'] / s:.4f} sigma_y at {r['peak_time_s']:.3f} s; "
           f"without {r['peak_walk_quiet_m'] * 1e3:.2e} mm")
     print(f"target 0.5 sigma_y = {0.5 * s * 1e3:.1f} mm: the LIPM itself exceeds it by "
-          f"{(r['peak_z7_m'] / s - 0.5) * 100:.1f} % of sigma_y")
+          f"{r['peak_z7_m'] / s - 0.5:.4f} sigma_y ({(r['peak_z7_m'] / (0.5 * s) - 1) * 100:.1f} %)")
     if a.full_body:
         _full_body(eval(f"dict({a.options})"), r["z_walk_push_m"])  # noqa: S307 (options typed by hand)
 
