@@ -156,3 +156,33 @@ def test_stance_creep_measures_the_loaded_sole_motion_and_friction_ratio():
     assert len(rows) == 1 and rows[0]["side"] == "left"
     assert abs(rows[0]["creep_mm"] - 0.5) < 1e-12 and abs(rows[0]["max_ratio"] - 0.1) < 1e-12
     assert abs(rows[0]["touchdown_s"] - 0.005) < 1e-12
+
+
+def test_com_split_separates_the_feet_on_the_floor_from_the_joints():
+    """On Talos' model: moving and turning the whole robot (the free-flyer) is the feet's share
+    alone; bending an arm (the feet still) is the joints' share alone; the two add up to the CoM's
+    displacement in every case, to 1e-12 m."""
+    from scipy.spatial.transform import Rotation
+
+    from wholebody.body.model import load_robot_model
+
+    mod = _module()
+    model = load_robot_model("talos")
+    q0 = model.half_sitting.copy()
+    moved = q0.copy()
+    moved[:3] += [0.002, -0.001, 0.0]
+    turned = q0.copy()
+    turned[3:7] = (Rotation.from_quat(q0[3:7]) * Rotation.from_euler("y", 0.003)).as_quat()
+    bent = q0.copy()
+    j = model.model.joints[model.model.getJointId("arm_left_1_joint")].idx_q
+    bent[j] += 0.2
+    for q1, feet_only in ((moved, True), (turned, True), (bent, False)):
+        qs = np.stack([q0, q1])
+        r = mod.com_split(model, qs, 0, 1)
+        np.testing.assert_allclose(r["contact"] + r["joints"], r["total"], atol=1e-12)
+        share = r["contact"] if feet_only else r["joints"]
+        other = r["joints"] if feet_only else r["contact"]
+        np.testing.assert_allclose(share, r["total"], atol=1e-12)
+        np.testing.assert_allclose(other, 0.0, atol=1e-12)
+        assert np.linalg.norm(r["total"]) > 2e-4
+    np.testing.assert_allclose(mod.com_split(model, np.stack([q0, moved]), 0, 1)["contact"], [0.002, -0.001, 0.0], atol=1e-12)
