@@ -758,6 +758,167 @@ def creep_table(engines: list[str], walk: str) -> None:
         print(f"| {engine} | {cells} | {'-' if slip is None else f'{1e3 * slip:.3f}'} |", flush=True)
 
 
+def loaded_intervals(ts: dict, weight_n: float, planned: dict | None = None, creep_n: float = 200.0) -> list[dict]:
+    """Per loaded interval of each foot (normal force above 5 % of ``weight_n`` without
+    interruption, :mod:`wholebody.sim.contact_metrics`' definition): start / end (s), the slip (the
+    sole's largest horizontal distance from where it was at the start, mm; the summary's
+    ``max_slip_m`` is the largest of these) and its time (ms after the start), the part of it
+    reached while the foot carried less than ``creep_n`` (the displacement at the last sample
+    before the load first exceeds ``creep_n``, mm: the landing's slide) and the creep after it
+    (largest distance from the sole's position there over the samples above ``creep_n``, mm),
+    the largest friction ratio abs(F_t) / F_n (the summary's ``peak_friction_ratio`` is the
+    largest), its time (ms after the start and before the end), the normal force there (N), the
+    largest ratio over the samples above ``creep_n`` and its time (s), and,
+    with ``planned`` (per side the plan's contact flags), the ms from the nearest planned
+    touchdown or lift-off of that foot to the peak ratio (negative: before it)."""
+    t = ts["time_s"]
+    n = len(t)
+    dt = float(t[1] - t[0]) if n > 1 else 1e-3
+    out = []
+    for side in ("left", "right"):
+        f = np.asarray(ts[f"force_{side}_n"], dtype=float)
+        p = np.asarray(ts[f"sole_{side}_m"], dtype=float)[:, :2]
+        loaded = f[:, 2] > 0.05 * weight_n
+        edges = np.flatnonzero(np.diff(np.concatenate([[0], loaded.astype(int), [0]])))
+        events = np.array([], dtype=int)
+        if planned is not None:
+            c = np.asarray(planned[side][:n], dtype=bool)
+            events = np.flatnonzero(c[1:] != c[:-1]) + 1
+        for a, b in zip(edges[::2], edges[1::2]):
+            d = np.hypot(*(p[a:b] - p[a]).T)
+            ratio = np.hypot(f[a:b, 0], f[a:b, 1]) / f[a:b, 2]
+            kd, kr = int(np.argmax(d)), int(np.argmax(ratio))
+            heavy = np.flatnonzero(f[a:b, 2] > creep_n)
+            heavy_ratio = float(ratio[heavy].max()) if heavy.size else float("nan")
+            heavy_ratio_s = float(t[a + heavy[int(np.argmax(ratio[heavy]))]]) if heavy.size else float("nan")
+            if heavy.size:
+                landing = float(d[max(heavy[0] - 1, 0)])
+                creep = float(np.max(np.hypot(*(p[a + heavy] - p[a + heavy[0]]).T)))
+            else:
+                landing, creep = float(d.max()), 0.0
+            row = {"side": side, "start_s": float(t[a]), "end_s": float(t[b - 1]), "slip_mm": 1e3 * float(d[kd]),
+                   "slip_ms": int(round(kd * dt * 1e3)), "landing_mm": 1e3 * landing, "creep_mm": 1e3 * creep,
+                   "ratio": float(ratio[kr]), "ratio_after_start_ms": int(round(kr * dt * 1e3)),
+                   "ratio_before_end_ms": int(round((b - 1 - (a + kr)) * dt * 1e3)), "ratio_force_n": float(f[a + kr, 2]),
+                   "ratio_from_event_ms": None, "heavy_ratio": heavy_ratio, "heavy_ratio_s": heavy_ratio_s}
+            if events.size:
+                e = events[np.argmin(np.abs(events - (a + kr)))]
+                row["ratio_from_event_ms"] = int(round((a + kr - e) * dt * 1e3))
+                row["event"] = "lift-off" if planned[side][e - 1] and not planned[side][e] else "touchdown"
+            out.append(row)
+    return sorted(out, key=lambda r: r["start_s"])
+
+
+def slip_events_table(engines: list[str], scenarios: list[str], variants: dict | None = None) -> None:
+    """Per library scenario and engine, as written (and MuJoCo with ``variants``' settings): the
+    loaded interval holding the summary's slip and the one holding its friction ratio
+    (:func:`loaded_intervals`), beside the summary's figures, and the largest ratio while a foot
+    carries more than 200 N."""
+    from dataclasses import replace
+
+    from wholebody.sim.engines import default_settings
+    from wholebody.scenario.loader import load_scenario
+    from wholebody.scenario.runner import TalosRun
+    from wholebody.scenario.schema import with_engine
+
+    print("| scenario | engine | summary slip [mm] / friction ratio | slip: foot, loaded interval [s], at [ms] after its start | "
+          "slip reached below 200 N (landing) / creep above 200 N [mm] | peak ratio: foot, loaded interval [s], "
+          "at [ms] after its start / before its end | normal force there [N] | from the nearest planned event of that foot [ms] | largest ratio above 200 N (foot, at [s]) |")
+    print("|---|---|---|---|---|---|---|---|---|")
+    runs = [(e, "", None) for e in engines] + [("mujoco", f" ({n})", ov) for n, ov in (variants or {}).items()]
+    for name in scenarios:
+        for engine, vname, ov in runs:
+            settings = replace(default_settings(engine, 0.001), **ov) if ov else None
+            run = TalosRun(with_engine(load_scenario(LIBRARY / f"{WALKS.get(name, name)}.yaml"), engine), sim_settings=settings)
+            weight_n = float(run.params.mass_kg * run.settings.gravity_mps2)
+            result = run.run_to_end()
+            planned = getattr(run.controller, "planned_contact", None)
+            ts, c = result.timeseries, result.summary["contact"]
+            nv = len(ts["time_s"])
+            if result.summary["fell"] and result.summary["fall_time_s"] is not None:
+                nv = int(np.searchsorted(ts["time_s"], result.summary["fall_time_s"], side="right"))
+            rows = loaded_intervals({k: v[:nv] for k, v in ts.items()}, weight_n, planned)
+            rs = max(rows, key=lambda r: r["slip_mm"])
+            rr = max(rows, key=lambda r: r["ratio"])
+            ev = "-" if rr["ratio_from_event_ms"] is None else f"{rr['ratio_from_event_ms']:+d} ({rr['event']})"
+            rh = max((r for r in rows if np.isfinite(r["heavy_ratio"])), key=lambda r: r["heavy_ratio"])
+            print(f"| {name} | {engine}{vname} | {1e3 * c['max_slip_m']:.3f} / {c['peak_friction_ratio']:.3f} | "
+                  f"{rs['side']}, {rs['start_s']:.3f}-{rs['end_s']:.3f}, {rs['slip_mm']:.3f} at {rs['slip_ms']} | "
+                  f"{rs['landing_mm']:.3f} / {rs['creep_mm']:.3f} | {rr['side']}, {rr['start_s']:.3f}-{rr['end_s']:.3f}, "
+                  f"{rr['ratio']:.3f} at {rr['ratio_after_start_ms']} / {rr['ratio_before_end_ms']} | {rr['ratio_force_n']:.0f} | {ev} | "
+                  f"{rh['heavy_ratio']:.3f} ({rh['side']}, {rh['heavy_ratio_s']:.3f}) |", flush=True)
+
+
+
+def heavy_stretches(ts: dict, creep_n: float = 200.0, skip_s: float = 0.02, min_s: float = 0.1):
+    """(side, first, end) sample ranges where a foot carries more than ``creep_n`` without
+    interruption for at least ``min_s``, their first ``skip_s`` (the landing's slide) left out."""
+    t = ts["time_s"]
+    dt = float(t[1] - t[0])
+    for side in ("left", "right"):
+        heavy = np.asarray(ts[f"force_{side}_n"], dtype=float)[:, 2] > creep_n
+        e = np.flatnonzero(np.diff(np.concatenate([[0], heavy.astype(int), [0]])))
+        for a, b in zip(e[::2], e[1::2]):
+            if (b - a) * dt >= min_s:
+                yield side, a + int(round(skip_s / dt)), b
+
+
+def creep_law_fit(ts: dict, creep_n: float = 200.0, settle_s: float = 0.3) -> float:
+    """The viscous creep law v_sole = c F_t (sole velocity [m/s] against the floor's horizontal
+    force on that foot [N], both axes, one scalar c [m/s/N]) fitted by least squares over the
+    samples of :func:`heavy_stretches` after ``settle_s``."""
+    t = ts["time_s"]
+    dt = float(t[1] - t[0])
+    vs, fs = [], []
+    for side, a, b in heavy_stretches(ts, creep_n):
+        a = max(a, int(round(settle_s / dt)) + 1)
+        if b - a < 2:
+            continue
+        p = np.asarray(ts[f"sole_{side}_m"], dtype=float)[a - 1:b, :2]
+        vs.append(np.diff(p, axis=0) / dt)
+        fs.append(np.asarray(ts[f"force_{side}_n"], dtype=float)[a:b, :2])
+    v, f = np.vstack(vs), np.vstack(fs)
+    return float(np.sum(v * f) / np.sum(f * f))
+
+
+def creep_law_predict(ts: dict, c_m_per_s_n: float, creep_n: float = 200.0) -> list[dict]:
+    """Per stretch of :func:`heavy_stretches`: the sole's measured largest horizontal distance
+    from its first sample and the same for the displacement the law integrates (sum of c F_t dt),
+    and both end displacements (mm)."""
+    t = ts["time_s"]
+    dt = float(t[1] - t[0])
+    out = []
+    for side, a, b in heavy_stretches(ts, creep_n):
+        p = np.asarray(ts[f"sole_{side}_m"], dtype=float)[a:b, :2]
+        meas = p - p[0]
+        pred = np.concatenate([[np.zeros(2)], np.cumsum(c_m_per_s_n * np.asarray(ts[f"force_{side}_n"], dtype=float)[a + 1:b, :2] * dt, axis=0)])
+        out.append({"side": side, "start_s": float(t[a]), "end_s": float(t[b - 1]),
+                    "measured_mm": 1e3 * float(np.hypot(*meas.T).max()), "predicted_mm": 1e3 * float(np.hypot(*pred.T).max()),
+                    "measured_end_mm": 1e3 * meas[-1], "predicted_end_mm": 1e3 * pred[-1]})
+    return out
+
+
+def creep_law_table(engines: list[str], targets: list[str], fit_on: str = "0 ms") -> None:
+    """The creep law fitted on ``fit_on``'s stances per engine, then each target scenario's stances
+    predicted by it beside the measured sole motion."""
+    from wholebody.scenario.loader import load_scenario
+    from wholebody.scenario.runner import run_scenario
+    from wholebody.scenario.schema import with_engine
+
+    print(f"| engine | c fitted on {fit_on} [mm/s per N] | scenario | stance above 200 N (foot, [s]; first 20 ms left out) | "
+          "sole motion: measured / law [mm] | end displacement x, y: measured / law [mm] |")
+    print("|---|---|---|---|---|---|")
+    for engine in engines:
+        run = lambda name: run_scenario(with_engine(load_scenario(LIBRARY / f"{WALKS.get(name, name)}.yaml"), engine)).timeseries  # noqa: E731
+        c = creep_law_fit(run(fit_on))
+        for name in targets:
+            for r in creep_law_predict(run(name), c):
+                me, pe = r["measured_end_mm"], r["predicted_end_mm"]
+                print(f"| {engine} | {1e3 * c:.4f} | {name} | {r['side']}, {r['start_s']:.3f}-{r['end_s']:.3f} | "
+                      f"{r['measured_mm']:.3f} / {r['predicted_mm']:.3f} | ({me[0]:.3f}, {me[1]:.3f}) / ({pe[0]:.3f}, {pe[1]:.3f}) |", flush=True)
+
+
+
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--engines", default="pybullet,mujoco")
@@ -779,6 +940,11 @@ def main() -> None:
     ap.add_argument("--command-cycle", metavar="CONTROLLER", help="the compare scenario: 500 Hz alternation of u, clamp")
     ap.add_argument("--survival-scan", metavar="DIR:F1,F2,...", help="rectangles at these forces along DIR deg: fell?")
     ap.add_argument("--creep", metavar="WALK", help="per stance of WALK (a key of WALKS or a scenario): sole creep, friction ratio")
+    ap.add_argument("--slip-events", metavar="SCENARIOS",
+                    help="comma-separated scenarios (keys of WALKS or library names): where the summary's slip and friction ratio occur")
+    ap.add_argument("--creep-law", metavar="SCENARIOS",
+                    help="the viscous creep law v = c F_t fitted on the walk's stances, each SCENARIOS stance predicted")
+    ap.add_argument("--noslip", action="store_true", help="--slip-events: also MuJoCo with noslip_iterations 10")
     ap.add_argument("--dither", choices=("com", "zmp"), help="the plant response: dither on the commanded CoM or ZMP")
     ap.add_argument("--axes", default="x,y")
     ap.add_argument("--walk", action="store_true", help="during the walk (its push removed), per support phase")
@@ -800,6 +966,11 @@ def main() -> None:
         walk_events_table(engines, [w.strip() for w in args.walks.split(",")], args.controller, variants, pb)
     if args.creep:
         creep_table(engines, args.creep)
+    if args.slip_events:
+        variants = {"noslip 10": {"noslip_iterations": 10}} if args.noslip else {}
+        slip_events_table(engines, [w.strip() for w in args.slip_events.split(",")], variants)
+    if args.creep_law:
+        creep_law_table(engines, [w.strip() for w in args.creep_law.split(",")])
     if args.survival_scan:
         d, fs = args.survival_scan.split(":")
         survival_scan_table(engines, float(d), [float(v) for v in fs.split(",")], args.no_anchor)

@@ -186,3 +186,66 @@ def test_com_split_separates_the_feet_on_the_floor_from_the_joints():
         np.testing.assert_allclose(other, 0.0, atol=1e-12)
         assert np.linalg.norm(r["total"]) > 2e-4
     np.testing.assert_allclose(mod.com_split(model, np.stack([q0, moved]), 0, 1)["contact"], [0.002, -0.001, 0.0], atol=1e-12)
+
+
+def _creeping_feet(c_m_per_s_n: float, n: int = 1500):
+    """Left foot loaded 600 N from sample 0 on with a varying tangential force, its sole moving
+    by v = c F_t; right foot: 100 N (loaded, below 200 N) on samples 400-499, a 2 mm slide there,
+    900 N with (120, -90) N from 500 to 1199 (ratio 1/6) with its sole moving by the same law."""
+    t = np.arange(n) * DT
+    fl = np.zeros((n, 3))
+    fl[:, 0], fl[:, 1], fl[:, 2] = 40.0 * np.sin(2.0 * np.pi * t), 25.0, 600.0
+    fr = np.zeros((n, 3))
+    fr[400:500] = (60.0, 0.0, 100.0)
+    fr[500:1200] = (120.0, -90.0, 900.0)
+    sl = np.zeros((n, 3))
+    sl[1:, :2] = np.cumsum(c_m_per_s_n * fl[1:, :2] * DT, axis=0)
+    sr = np.zeros((n, 3))
+    sr[400:500, 0] = np.linspace(0.0, 2e-3, 100)
+    sr[500:, :2] = sr[499, :2]
+    sr[501:1200, :2] += np.cumsum(c_m_per_s_n * fr[501:1200, :2] * DT, axis=0)
+    sr[1200:, :2] = sr[1199, :2]
+    return {"time_s": t, "force_left_n": fl, "force_right_n": fr, "sole_left_m": sl, "sole_right_m": sr}
+
+
+def test_creep_law_fit_recovers_a_viscous_creep_and_predicts_each_stance():
+    """Soles moved by v = c F_t with c = -2e-5 m/s/N: the fit recovers c to 1e-9 (relative), the
+    prediction equals the measured motion of each stance above 200 N to 1e-9 mm, and the right
+    foot's 100 N slide (below 200 N) is left out of both."""
+    mod = _module()
+    c = -2e-5
+    ts = _creeping_feet(c)
+    assert abs(mod.creep_law_fit(ts) / c - 1.0) < 1e-9
+    rows = mod.creep_law_predict(ts, c)
+    assert [(r["side"], round(r["start_s"], 3), round(r["end_s"], 3)) for r in rows] == [("left", 0.02, 1.499), ("right", 0.52, 1.199)]
+    for r in rows:
+        assert abs(r["measured_mm"] - r["predicted_mm"]) < 1e-9
+        np.testing.assert_allclose(r["measured_end_mm"], r["predicted_end_mm"], atol=1e-9)
+    right = rows[1]
+    np.testing.assert_allclose(right["measured_end_mm"], 1e3 * c * np.array([120.0, -90.0]) * 0.679, rtol=1e-9)
+    assert abs(mod.creep_law_predict(ts, 0.5 * c)[1]["predicted_mm"] - 0.5 * right["measured_mm"]) < 1e-9
+
+
+def test_loaded_intervals_place_the_slip_and_the_peak_ratio():
+    """The right foot's loaded interval (100 N then 900 N, loaded above 5 % of 1000 N): its slip is
+    the 2 mm landing slide (reached below 200 N: 2 mm; the creep above 200 N: the law's motion,
+    back toward the start), its peak ratio 0.6 at its first sample (60 / 100 N), 0 ms from a planned touchdown
+    there; the largest ratio above 200 N is 150 / 900."""
+    mod = _module()
+    c = -2e-5
+    ts = _creeping_feet(c)
+    planned = {"left": np.ones(1500, dtype=bool), "right": np.arange(1500) >= 400}
+    rows = mod.loaded_intervals(ts, 1000.0, planned)
+    right = [r for r in rows if r["side"] == "right"]
+    assert len(right) == 1
+    r = right[0]
+    assert (round(r["start_s"], 3), round(r["end_s"], 3)) == (0.4, 1.199)
+    assert abs(r["landing_mm"] - 2.0) < 1e-9
+    creep = 1e3 * abs(c) * np.hypot(120.0, 90.0) * 0.699
+    assert abs(r["creep_mm"] - creep) < 1e-9
+    end = np.array([2.0, 0.0]) + 1e3 * c * np.array([120.0, -90.0]) * 0.699
+    assert np.hypot(*end) < 1.5  # the creep runs back: the farthest point is the slide's end
+    assert abs(r["slip_mm"] - 2.0) < 1e-9 and r["slip_ms"] == 99
+    assert abs(r["ratio"] - 0.6) < 1e-12 and r["ratio_after_start_ms"] == 0 and r["ratio_force_n"] == 100.0
+    assert r["ratio_from_event_ms"] == 0 and r["event"] == "touchdown"
+    assert abs(r["heavy_ratio"] - 150.0 / 900.0) < 1e-12
