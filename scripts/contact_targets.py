@@ -4,7 +4,7 @@ Usage: python scripts/contact_targets.py [--friction F] [--only quiet,capture,wa
        [--quiet-s 10] [--options 'key=value,...'] (controller options, Python literals)
        [--sim 'key=value,...'] (SimSettings fields overriding the defaults, e.g.
        'friction_anchor=True,friction_erp=0.01') [--gait 'key: value, ...'] (added to the walks'
-       gait mappings, e.g. 'zmp_transfer_s: 0.1')
+       gait mappings, e.g. 'zmp_transfer_s: 0.1') [--engine mujoco]
 Engine PyBullet (SimSettings defaults unless --sim), oracle sensing. One line per run: fell, peak ZMP error
 (mm and sigma, whole run incl. t = 0), commanded-vs-measured RMS during pushes, the summary's
 contact entry, the measured ZMP std from 3 s on, the mean internal force over the last 0.5 s; for
@@ -90,10 +90,11 @@ def main() -> None:
     ap.add_argument("--options", default="")
     ap.add_argument("--sim", default="")
     ap.add_argument("--gait", default="")
+    ap.add_argument("--engine", default="", help="pybullet (default) or mujoco (--sim then does not apply)")
     a = ap.parse_args()
     options = eval(f"dict({a.options})")  # noqa: S307 (a measurement script, options typed by hand)
     SIM.update(eval(f"dict({a.sim})"))  # noqa: S307
-    g = f"ground: {{friction: {a.friction}}}\n"
+    g = f"ground: {{friction: {a.friction}}}\n" + (f"engine: {a.engine}\n" if a.engine else "")
     extra = f", {a.gait}" if a.gait else ""
     only = a.only.split(",")
     if "quiet" in only:

@@ -9,7 +9,7 @@ import pytest
 from scipy.optimize import minimize
 
 from wholebody.control.wrench_distribution import (FootRectangle, WrenchDistributionConfig, distribute,
-                                                   share_limits)
+                                                   release_height_m, share_limits)
 from wholebody.exceptions import ParameterError
 from wholebody.sim.contact_metrics import internal_force_n
 
@@ -141,6 +141,27 @@ def test_unloading_ramp_moves_the_weight_off_before_liftoff():
     assert share_limits(0.5, lo, {"left": False, "right": True}, cfg) == {"left": 0.0, "right": 1.0}
 
 
+def test_release_rises_from_its_start_holds_and_decays_after_the_liftoff():
+    """distribution_release_m: 0 before its start, a quintic rise over distribution_release_s
+    (half-way at half the time, zero slope at both ends), h until the lift-off, then a linear
+    decay over distribution_release_decay_s; off (h = 0) or not started: 0."""
+    cfg = WrenchDistributionConfig(distribution_release_m=5e-4, distribution_release_s=0.01,
+                                   distribution_release_decay_s=0.1)
+    assert release_height_m(1.0, None, None, cfg) == 0.0
+    assert release_height_m(0.99, 1.0, None, cfg) == 0.0
+    assert release_height_m(1.005, 1.0, None, cfg) == pytest.approx(2.5e-4, rel=1e-9)
+    assert release_height_m(1.0001, 1.0, None, cfg) < 1e-8  # zero slope at the start
+    assert release_height_m(1.02, 1.0, None, cfg) == pytest.approx(5e-4)
+    assert release_height_m(1.02, 1.0, 1.02, cfg) == pytest.approx(5e-4)  # at the lift-off
+    assert release_height_m(1.07, 1.0, 1.02, cfg) == pytest.approx(2.5e-4)  # half-way through the decay
+    assert release_height_m(1.2, 1.0, 1.02, cfg) == 0.0
+    # started 4 ms before the lift-off: the rise goes on in swing, times the decay (no jump)
+    h = [release_height_m(1.016 + i * 1e-3, 1.016, 1.02, cfg) for i in range(12)]
+    assert all(b >= a for a, b in zip(h[:8], h[1:9]))
+    assert max(np.diff(h)) < 1.2e-4
+    assert release_height_m(1.0, 0.99, None, WrenchDistributionConfig()) == 0.0  # off by default
+
+
 def test_bad_input_names_the_field():
     with pytest.raises(ParameterError, match="distribution_friction"):
         WrenchDistributionConfig(distribution_friction=-1.0)
@@ -208,7 +229,7 @@ def test_distribution_options_reach_the_controller_and_are_validated():
 def test_two_step_walk_unloads_the_foot_before_liftoff_with_the_distribution():
     """PyBullet, oracle sensing, friction 1.0, 2 steps of 0.1 m / 0.8 s (scripts/contact_targets.py
     --only walk2): at lift-off the unloading foot carries 120-126 N without the parts, 11-14 N with
-    the distribution + force difference control (K = 2e-5), measured; no bounce."""
+    the distribution + force difference control (K = 2e-5, 1 s leak, no release), measured; no bounce."""
     from wholebody.scenario.loader import load_scenario_text
     from wholebody.scenario.runner import TalosRun
     from wholebody.sim.contact_metrics import liftoff_forces
@@ -216,7 +237,8 @@ def test_two_step_walk_unloads_the_foot_before_liftoff_with_the_distribution():
     text = ("robot: talos\ncontroller: robust\nduration_s: 1.6\n"
             "gait: {type: walk, n_steps: 2, step_length_m: 0.1, step_duration_s: 0.8}\n")
     run = TalosRun(load_scenario_text(text), controller_options={"wrench_distribution": True,
-                                                                 "force_difference_gain_mps_per_n": 2e-5})
+                                                                 "force_difference_gain_mps_per_n": 2e-5,
+                                                                 "distribution_release_m": 0.0})
     try:
         for k in range(run.n_steps):
             assert run.step(k)
@@ -233,6 +255,51 @@ def test_two_step_walk_unloads_the_foot_before_liftoff_with_the_distribution():
     assert r.summary["contact"]["chatter_fraction"] == 0.0
 
 
+def test_two_step_walk_releases_the_unloaded_foot_before_liftoff():
+    """With the release (distribution + force difference 2e-5 / 0.2 s leak + distribution_release_m
+    0.5 mm; scripts/contact_targets.py --only walk2 measured 0 N at both lift-offs) the unloading foot
+    carries < 5 N at its planned lift-off (11-14 N without the release), no bounce, no chatter, and
+    the raise reaches the sole target: the left target rises above the plan's (plus the force
+    difference's offset) only once the ramp has unloaded the foot (measured from 14 ms before the
+    lift-off at 0.7 s), monotonically, to 0.5 mm."""
+    from wholebody.scenario.loader import load_scenario_text
+    from wholebody.scenario.runner import TalosRun
+    from wholebody.sim.contact_metrics import liftoff_forces
+
+    text = ("robot: talos\ncontroller: robust\nduration_s: 1.6\n"
+            "gait: {type: walk, n_steps: 2, step_length_m: 0.1, step_duration_s: 0.8}\n")
+    run = TalosRun(load_scenario_text(text), controller_options={
+        "wrench_distribution": True, "force_difference_gain_mps_per_n": 2e-5, "force_difference_leak_s": 0.2,
+        "distribution_release_m": 5e-4})
+    raise_m = {}
+    try:
+        for k in range(run.n_steps):
+            assert run.step(k)
+            if 600 <= k + 1 < 700:  # the targets of iteration k are the controller's sample k + 1
+                ctrl = run.controller
+                plan_z = ctrl._reference.sole_position_m["left"][k + 1, 2]
+                raise_m[k + 1] = float(run.targets.left_sole_in_world[2, 3] - plan_z
+                                       - ctrl.force_difference.offset_m("left"))
+        r = run.result(0.0)
+        planned = run.controller.planned_contact
+        weight = float(run.params.mass_kg * run.settings.gravity_mps2)
+    finally:
+        run.close()
+    lo = liftoff_forces(r.timeseries["force_left_n"], r.timeseries["force_right_n"], planned, weight, 1e-3)
+    assert [e.side for e in lo] == ["left", "right"]
+    for e in lo:
+        assert e.force_n < 5.0
+        assert not e.bounced
+    assert r.summary["contact"]["chatter_fraction"] == 0.0
+    # not before the ramp has unloaded the foot (20 ms lead: sample 680), measured from sample 686 on
+    started = min(k for k, v in raise_m.items() if v > 1e-9)
+    assert 680 <= started < 699
+    assert max(abs(v) for k, v in raise_m.items() if k < started) < 1e-12
+    assert raise_m[699] == pytest.approx(5e-4 if started <= 689 else raise_m[699], abs=1e-6)
+    assert all(b >= a - 1e-12 for a, b in zip([raise_m[k] for k in range(started, 699)],
+                                              [raise_m[k] for k in range(started + 1, 700)]))
+
+
 def test_liftoff_forces_on_a_synthetic_series():
     from wholebody.sim.contact_metrics import liftoff_forces
 
@@ -246,3 +313,34 @@ def test_liftoff_forces_on_a_synthetic_series():
     lo = liftoff_forces(fl, fr, planned, 1000.0, 0.01, window_s=0.2)
     assert [(e.side, e.time_s, e.force_n, e.bounced) for e in lo] == [("left", 0.5, 100.0, False),
                                                                      ("right", 0.8, 200.0, True)]
+
+
+def test_walk_unloading_defaults_apply_to_undelayed_walks_only_and_explicit_options_win():
+    """walk_unloading (default on): a walk without sensing delay gets WALK_UNLOADING for every
+    option not given; standing, a delayed walk, or walk_unloading false: the parts' own defaults."""
+    from wholebody.control.contact_stage import ContactStageConfig
+    from wholebody.control.tracking_controller import walk_unloading_config
+    from wholebody.control.wrench_distribution import WALK_UNLOADING
+    from wholebody.scenario.loader import load_scenario_text
+    from wholebody.scenario.runner import TalosRun
+
+    c = walk_unloading_config(ContactStageConfig(), frozenset({"force_difference_leak_s", "distribution_release_m"}))
+    assert c.distribution.wrench_distribution is True and c.distribution.distribution_release_m == 0.0
+    assert c.force_difference.force_difference_gain_mps_per_n == WALK_UNLOADING["force_difference_gain_mps_per_n"]
+    assert c.force_difference.force_difference_leak_s == 1.0  # given explicitly (here: its default) wins
+
+    walk = "gait: {type: walk, n_steps: 1, step_length_m: 0.1, step_duration_s: 0.8}\n"
+    cases = [("", walk, None, True), ("", "", None, False), ("sensing: {delay_ms: 10}\n", walk, None, False),
+             ("", walk, {"walk_unloading": False}, False), ("", walk, {"wrench_distribution": False}, False)]
+    for extra, gait, options, on in cases:
+        run = TalosRun(load_scenario_text(f"robot: talos\ncontroller: robust\nduration_s: 0.05\n{extra}{gait}"),
+                       controller_options=options)
+        try:
+            run.step(0)
+            cfg = run.controller.contact.config
+        finally:
+            run.close()
+        assert cfg.distribution.wrench_distribution is on, (extra, gait, options)
+        if options is None:
+            assert (cfg.distribution.distribution_release_m == 5e-4) is on
+            assert (cfg.force_difference.force_difference_gain_mps_per_n == 2e-5) is on

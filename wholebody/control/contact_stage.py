@@ -12,11 +12,14 @@ targets. The stage holds six parts, each in its own module with its own frozen o
 - :mod:`.force_difference`: vertical sole offsets tracking a normal-force split (Kajita 2010);
 - :mod:`.wrench_distribution`: the commanded ZMP and the LIPM's contact force distributed to the
   feet (share limits ramping down before each planned lift-off; optionally the polygon the inner
-  loop clamps into shrunk toward the loaded foot while unloading);
+  loop clamps into shrunk toward the loaded foot while unloading; the release: the sole target of
+  a foot the ramp has emptied raised by ``distribution_release_m``, :meth:`ContactStage._update_release`);
 - :mod:`.cop_admittance`: per-foot sole rotations tracking the distributed CoPs.
 
 The stage never changes the inner loop's job (the total ZMP); it only turns the planned sole
-poses into sole targets. Pure numpy: no simulator import.
+poses into sole targets. On walks without sensing delay the controller turns the distribution,
+the force difference control and the release on by default (``walk_unloading``,
+:data:`.wrench_distribution.WALK_UNLOADING`). Pure numpy: no simulator import.
 """
 
 from __future__ import annotations
@@ -34,7 +37,7 @@ from .options import pop_config
 from .reference_cache import ReferenceCache
 from .stance_anchor import StanceAnchor, StanceAnchorConfig
 from .wrench_distribution import (Distribution, FootRectangle, WrenchDistributionConfig, distribute,
-                                  share_limits, unloading_polygon)
+                                  release_height_m, share_limits, unloading_polygon)
 from .zmp_filter import ZmpFilterConfig, ZmpLowPass
 
 SIDES = ("left", "right")
@@ -90,10 +93,13 @@ class ContactStage:
         self._cop_off = not self._rotate_soles
         self._force_difference_off = config.force_difference.force_difference_gain_mps_per_n == 0.0
         self._anchor_on = config.stance_anchor.stance_anchor
-        self._plan_soles = not self._anchor_on and not self._rotate_soles
+        self._release_on = config.distribution.wrench_distribution and config.distribution.distribution_release_m > 0.0
+        self._plan_soles = not self._anchor_on and not self._rotate_soles and not self._release_on
         self._cache = ReferenceCache()
         self._liftoff_ref: Any = None
         self._liftoff: dict[str, np.ndarray] = {}
+        self._last_liftoff: dict[str, np.ndarray] = {}
+        self._release_start: dict[str, tuple[int, int]] = {}  # per side (its lift-off sample, release start)
 
     # ------------------------------------------------------------------ per run / per event
     def reset(self, ref: Any, state: MeasuredState) -> None:
@@ -135,6 +141,8 @@ class ContactStage:
         self.foot_admittance.update(k, ref, state)
         kk = min(k, ref.n - 1)
         dist = self._distribute(kk, ref, inner_output) if self.config.distribution.wrench_distribution else None
+        if self._release_on:
+            self._update_release(kk, ref, state)
         if self._force_difference_off and self._cop_off:
             return  # both would return at once (gains 0, the default)
         double = bool(ref.in_contact["left"][kk] and ref.in_contact["right"][kk])
@@ -159,6 +167,8 @@ class ContactStage:
             T = self.stance_anchor.sole_target(side, k, ref)
             T[:2, 3] += self.foot_admittance.offset_m(side)
             T[2, 3] += self.force_difference.offset_m(side)
+            if self._release_on:
+                T[2, 3] += self._release_m(side, k, ref)
             if self._rotate_soles:
                 T[:3, :3] = T[:3, :3] @ self.cop_admittance.rotation(side)
             soles[side] = T
@@ -175,10 +185,46 @@ class ContactStage:
             centre = cache[key] = T[:3, :3] @ ref.foot_corners_in_sole_m[side].mean(axis=0) + T[:3, 3]
         return centre
 
+    def _update_release(self, kk: int, ref: Any, state: MeasuredState) -> None:
+        """Start a foot's release (``distribution_release_m``) once its share limit is 0 and its
+        measured normal force below the threshold, or at its planned lift-off at the latest."""
+        cfg = self.config.distribution
+        for side in SIDES:
+            nxt = int(self._liftoff[side][kk])
+            started = self._release_start.get(side)
+            if started is not None and started[0] == nxt:
+                continue
+            if nxt < 0 or not ref.in_contact[side][kk]:
+                continue
+            if (nxt - kk) * self.dt_s > cfg.distribution_unload_lead_s + 1e-9:
+                continue
+            force_n = float((state.force_left_n if side == "left" else state.force_right_n)[2])
+            if force_n < cfg.distribution_release_fraction * self._mass_kg * GRAVITY_MPS2 or kk >= nxt - 1:
+                self._release_start[side] = (nxt, kk)
+
+    def _release_m(self, side: str, k: int, ref: Any) -> float:
+        """The release raise of the ``side`` sole at sample k (:func:`.wrench_distribution.release_height_m`)."""
+        kk = min(k, ref.n - 1)
+        self._share_limits(kk, ref)  # builds the per-sample lift-off tables for this reference
+        nxt = int(self._liftoff[side][kk])
+        last = int(self._last_liftoff[side][kk])
+        started = self._release_start.get(side)
+        if started is None:
+            return 0.0
+        if ref.in_contact[side][kk]:  # before its lift-off: this lift-off's release only
+            if started[0] != nxt or nxt < 0:
+                return 0.0
+            last_s = None
+        else:  # in swing: the release of the lift-off that began it, decaying
+            if started[0] != last:
+                return 0.0
+            last_s = last * self.dt_s
+        return release_height_m(kk * self.dt_s, started[1] * self.dt_s, last_s, self.config.distribution)
+
     def _share_limits(self, kk: int, ref: Any) -> dict:
         """The distribution's share limits at sample kk (ramps before each planned lift-off)."""
         if self._liftoff_ref is not ref:  # per side, per sample: the next planned lift-off sample (-1: none)
-            self._liftoff_ref, self._liftoff = ref, {}
+            self._liftoff_ref, self._liftoff, self._last_liftoff = ref, {}, {}
             for side in SIDES:
                 c = np.asarray(ref.in_contact[side], dtype=bool)
                 nxt = np.full(len(c), -1, dtype=int)
@@ -188,6 +234,13 @@ class ContactStage:
                         j = i + 1
                     nxt[i] = j if c[i] else -1
                 self._liftoff[side] = nxt
+                prev = np.full(len(c), -1, dtype=int)  # the last planned lift-off sample (-1: none)
+                j = -1
+                for i in range(len(c)):
+                    if i > 0 and c[i - 1] and not c[i]:
+                        j = i
+                    prev[i] = j
+                self._last_liftoff[side] = prev
         contact = {s: bool(ref.in_contact[s][kk]) for s in SIDES}
         lo = {s: (None if self._liftoff[s][kk] < 0 else self._liftoff[s][kk] * self.dt_s) for s in SIDES}
         return share_limits(kk * self.dt_s, lo, contact, self.config.distribution)

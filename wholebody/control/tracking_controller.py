@@ -11,7 +11,9 @@ Per 1 ms step (:meth:`TrackingController.step`):
    external force, and the commanded CoM follows the LIPM under u and that force;
 4. the contact stage (:mod:`.contact_stage`, issue 10) turns the planned soles into sole targets
    (stance anchor, internal-force admittance, wrench distribution, force difference, CoP
-   admittance); it also filters the measured ZMP the inner loop sees and may shrink its polygon;
+   admittance, release); it also filters the measured ZMP the inner loop sees and may shrink its
+   polygon. On a walk without sensing delay the distribution, the force difference control and the
+   release are on unless given (``walk_unloading``, :func:`walk_unloading_config`);
 5. the commanded CoM (at the reference height), the sole and trunk targets go to the IK.
 
 Standing, once the measured DCM reaches the front or back edge of the support polygon (past the
@@ -43,6 +45,11 @@ from .com_bias import ComBiasConfig, ComBiasEstimator
 from .robust import design_gains
 from .tracking import TrackingLaw
 from .walk_feedforward import WalkFeedforward, WalkFeedforwardConfig
+from .force_difference import ForceDifferenceConfig
+from .wrench_distribution import WALK_UNLOADING, WrenchDistributionConfig
+
+_DIST_FIELDS = frozenset(f.name for f in fields(WrenchDistributionConfig))
+_FD_FIELDS = frozenset(f.name for f in fields(ForceDifferenceConfig))
 
 @dataclass(frozen=True)
 class CaptureStepOptions:
@@ -221,6 +228,8 @@ class TrackingController:
         self.walk_feedforward = WalkFeedforward(self._walk_config, delay_samples, self._reference.is_walking, self.dt_s)
         self._inner.reference_com_m = self._reference.com_m[0].copy()
         config = self.contact_config
+        if self._reference.is_walking and delay_samples == 0 and config.distribution.walk_unloading:
+            config = walk_unloading_config(config, self._explicit)
         if self.delay_gains is not None and "internal_force_admittance_mps_per_n" not in self._explicit:
             # the internal-force admittance feeds back measured (so delayed) forces too: scheduled
             admittance = config.foot_admittance
@@ -384,6 +393,15 @@ class TrackingController:
             com_ref_in_world_m=ref.com_m[k].copy(),
             zmp_cmd_in_world_m=None if zmp_cmd is None else np.array(zmp_cmd),
         )
+
+
+def walk_unloading_config(config: ContactStageConfig, explicit: frozenset) -> ContactStageConfig:
+    """``config`` with the walk's unloading defaults (:data:`.wrench_distribution.WALK_UNLOADING`)
+    for every one of those options not given explicitly (``explicit``: the option names given)."""
+    dist = {k: v for k, v in WALK_UNLOADING.items() if k not in explicit and k in _DIST_FIELDS}
+    fd = {k: v for k, v in WALK_UNLOADING.items() if k not in explicit and k in _FD_FIELDS}
+    return replace(config, distribution=replace(config.distribution, **dist),
+                   force_difference=replace(config.force_difference, **fd))
 
 
 def planned_support_changes(ref: Any) -> np.ndarray:

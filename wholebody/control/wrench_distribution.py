@@ -65,6 +65,22 @@ class WrenchDistributionConfig:
         distribution_unload_polygon: the inner loop's support polygon follows the ramp
             (:func:`unloading_polygon`), so that the commanded ZMP leaves the unloading foot with
             its force.
+        distribution_release_m: once the ramp has unloaded a foot (its share limit at 0, i.e.
+            ``distribution_unload_lead_s`` before the planned lift-off, and its measured normal
+            force below ``distribution_release_fraction`` of the weight, or at the planned
+            lift-off at the latest), its sole target is raised by this height [m] over
+            ``distribution_release_s`` (quintic), so that it leaves the floor then instead of
+            grazing it on an edge until the swing's slow start lifts it
+            (:func:`release_height_m`); 0: off.
+        distribution_release_fraction: that force threshold, a fraction of the weight.
+        walk_unloading: on a walk without sensing delay, the controller's default is the
+            distribution on, the force difference control at 2e-5 m/(N s) with a 0.2 s leak and
+            the release at 0.5 mm (:data:`WALK_UNLOADING`; each of these options given explicitly
+            wins); False: every part off unless given (the default before, docs/contact.md
+            "Unloading the foot before lift-off, by default on walks").
+        distribution_release_s: rise time of that release [s]; the raise then decays linearly
+            over ``distribution_release_decay_s`` from the planned lift-off on (the swing's height
+            bump is far above it by then).
     """
 
     wrench_distribution: bool = False
@@ -74,12 +90,28 @@ class WrenchDistributionConfig:
     distribution_unload_lead_s: float = 0.02
     distribution_zmp_slack_weight: float = 1e4
     distribution_unload_polygon: bool = False
+    distribution_release_m: float = 0.0
+    distribution_release_s: float = 0.01
+    distribution_release_fraction: float = 0.05
+    walk_unloading: bool = True
+    distribution_release_decay_s: float = 0.1
 
     def __post_init__(self) -> None:
-        check_flags(self, ("wrench_distribution", "distribution_unload_polygon"))
+        check_flags(self, ("wrench_distribution", "distribution_unload_polygon", "walk_unloading"))
         check_lower_bounds(self, (("distribution_cop_margin_m", 0.0), ("distribution_friction", 1e-6),
+                         ("distribution_release_m", 0.0), ("distribution_release_s", 1e-3),
+                         ("distribution_release_fraction", 0.0),
+                         ("distribution_release_decay_s", 1e-3),
                          ("distribution_unload_s", 1e-3), ("distribution_unload_lead_s", 0.0),
                          ("distribution_zmp_slack_weight", 1.0)))
+
+
+WALK_UNLOADING = {"wrench_distribution": True, "force_difference_gain_mps_per_n": 2e-5,
+                  "force_difference_leak_s": 0.2, "distribution_release_m": 5e-4}
+"""The walk's default contact options (``walk_unloading``; docs/contact.md "Unloading the foot
+before lift-off, by default on walks"): PyBullet, oracle, friction 1.0 / 0.7, 8 steps + the 0.7
+gamma_y half-sine: 0 N at every planned lift-off (0-34 N at 0.7), no bounce, peak y 0.662 / 0.674
+sigma_y against 0.682 / 0.683 without."""
 
 
 @dataclass(frozen=True)
@@ -144,6 +176,26 @@ def share_limits(t_s: float, liftoff_s: dict, in_contact: dict, config: WrenchDi
             tot = out["left"] + out["right"]
             out = {s: out[s] / tot for s in SIDES}
     return out
+
+
+def release_height_m(t_s: float, release_start_s: float | None, last_liftoff_s: float | None,
+                     config: WrenchDistributionConfig) -> float:
+    """The release raise of a foot's sole target at time ``t_s`` [m] (``distribution_release_m``):
+    h times a quintic rise from 0 to 1 over ``distribution_release_s`` from ``release_start_s``
+    (None: not released, 0), times a linear decay from 1 to 0 over
+    ``distribution_release_decay_s`` after the planned lift-off ``last_liftoff_s`` (None, or
+    before it: 1)."""
+    h = config.distribution_release_m
+    if h == 0.0 or release_start_s is None:
+        return 0.0
+    x = min((t_s - release_start_s) / config.distribution_release_s, 1.0)
+    if x <= 0.0:
+        return 0.0
+    rise = x**3 * (10.0 - 15.0 * x + 6.0 * x * x)
+    decay = 1.0
+    if last_liftoff_s is not None and t_s >= last_liftoff_s:
+        decay = max(0.0, 1.0 - (t_s - last_liftoff_s) / config.distribution_release_decay_s)
+    return h * rise * decay
 
 
 def unloading_polygon(corners_in_world_m: dict, limits: dict) -> np.ndarray:
