@@ -692,29 +692,37 @@ def command_cycle_table(engines: list[str], controller: str, variants: dict) -> 
 
 
 
-def survival_scan_table(engines: list[str], direction_deg: float, forces_n: list[float], no_anchor: bool = False) -> None:
+def survival_scan_table(engines: list[str], direction_deg: float, forces_n: list[float], no_anchor: bool = False,
+                        profile: str = "rectangle") -> None:
     """The bisections' standing rectangle case (robust, 0.1 s at 1.0 s, 3 s run) at each force, per
-    engine (and PyBullet with friction anchors off): fell or not, and the capture steps taken (count,
-    last touchdown)."""
+    engine (and PyBullet with friction anchors off): fell or not (and when), and the capture steps
+    taken (count, last touchdown). ``profile`` "worst_case": the worst-case bisection's case instead
+    (the push (16) of ``forces_n`` read as energy_gamma in gamma(theta), from 0.3 s, 8 s runs)."""
     from wholebody.scenario.runner import run_scenario
     from wholebody.scenario.schema import validate_scenario
 
     runs = [(e, e, None) for e in engines] + ([("pybullet", "pybullet, anchors off", {"friction_anchor": False})] if no_anchor else [])
-    print(f"| force [N] at {direction_deg:g} deg | " + " | ".join(f"{n}: fell (capture steps, last touchdown [s])" for _, n, _ in runs) + " |")
+    head = "energy [gamma]" if profile == "worst_case" else "force [N]"
+    print(f"| {head} at {direction_deg:g} deg | " + " | ".join(f"{n}: fell (capture steps, last touchdown [s])" for _, n, _ in runs) + " |")
     print("|---|" + "---|" * len(runs))
     a = np.radians(direction_deg)
     for f in forces_n:
         cells = []
         for engine, _, sim in runs:
-            data = {"robot": "talos", "controller": "robust", "duration_s": 3.0, "gait": {"type": "stand"}, "engine": engine,
-                    "pushes": [{"start_s": 1.0, "duration_s": 0.1, "profile": "rectangle",
-                                "force_n": [float(f * np.cos(a)), float(f * np.sin(a)), 0.0]}]}
+            if profile == "worst_case":
+                push = {"start_s": 0.3, "profile": "worst_case", "direction_deg": float(direction_deg), "energy_gamma": float(f)}
+            else:
+                push = {"start_s": 1.0, "duration_s": 0.1, "profile": "rectangle",
+                        "force_n": [float(f * np.cos(a)), float(f * np.sin(a)), 0.0]}
+            data = {"robot": "talos", "controller": "robust", "duration_s": 8.0 if profile == "worst_case" else 3.0,
+                    "gait": {"type": "stand"}, "engine": engine, "pushes": [push]}
             if sim:
                 data["sim"] = sim
             s = run_scenario(validate_scenario(data)).summary
             steps = s["capture_steps"]
             last = f"{steps[-1]['touchdown_s']:.3f}" if steps else "-"
-            cells.append(f"{'yes' if s['fell'] else 'no'} ({len(steps)}, {last})")
+            fell = f"yes at {s['fall_time_s']:.2f} s" if s["fell"] and s["fall_time_s"] is not None else ("yes" if s["fell"] else "no")
+            cells.append(f"{fell} ({len(steps)}, {last})")
         print(f"| {f:g} | " + " | ".join(cells) + " |", flush=True)
 
 
@@ -938,7 +946,7 @@ def main() -> None:
     ap.add_argument("--rigid-com", type=float, metavar="N",
                     help="the rigid posture's CoM error (c~ inf) in the compare scenario predicted from an N-newton step, split feet / joints")
     ap.add_argument("--command-cycle", metavar="CONTROLLER", help="the compare scenario: 500 Hz alternation of u, clamp")
-    ap.add_argument("--survival-scan", metavar="DIR:F1,F2,...", help="rectangles at these forces along DIR deg: fell?")
+    ap.add_argument("--survival-scan", metavar="DIR:F1,F2,...", help="rectangles at these forces along DIR deg: fell? (worst_case:DIR:E1,...: the worst case at these gamma)")
     ap.add_argument("--creep", metavar="WALK", help="per stance of WALK (a key of WALKS or a scenario): sole creep, friction ratio")
     ap.add_argument("--slip-events", metavar="SCENARIOS",
                     help="comma-separated scenarios (keys of WALKS or library names): where the summary's slip and friction ratio occur")
@@ -972,8 +980,9 @@ def main() -> None:
     if args.creep_law:
         creep_law_table(engines, [w.strip() for w in args.creep_law.split(",")])
     if args.survival_scan:
-        d, fs = args.survival_scan.split(":")
-        survival_scan_table(engines, float(d), [float(v) for v in fs.split(",")], args.no_anchor)
+        parts = args.survival_scan.split(":")
+        profile = parts[0] if len(parts) == 3 else "rectangle"
+        survival_scan_table(engines, float(parts[-2]), [float(v) for v in parts[-1].split(",")], args.no_anchor, profile)
     if args.command_cycle:
         variants = {"kv 500": {"servo_damping_nms": 500.0}} if args.kv500 else {}
         command_cycle_table(engines, args.command_cycle, variants)
