@@ -249,3 +249,14 @@ def test_loaded_intervals_place_the_slip_and_the_peak_ratio():
     assert abs(r["ratio"] - 0.6) < 1e-12 and r["ratio_after_start_ms"] == 0 and r["ratio_force_n"] == 100.0
     assert r["ratio_from_event_ms"] == 0 and r["event"] == "touchdown"
     assert abs(r["heavy_ratio"] - 150.0 / 900.0) < 1e-12
+
+
+def test_rms_by_load_splits_the_error_by_the_foot_load():
+    """Error 1 mm where the foot carries 100 N, 0.1 mm at 500 N, masked samples ignored."""
+    mod = _module()
+    err = np.array([1e-3, -1e-3, 1e-4, -1e-4, 5.0])
+    load = np.array([100.0, 150.0, 500.0, 200.0, 0.0])
+    r = mod.rms_by_load(err, load, np.array([True, True, True, True, False]))
+    assert r["below"][0] == 2 and abs(r["below"][1] - 1e-3) < 1e-15
+    assert r["above"][0] == 2 and abs(r["above"][1] - 1e-4) < 1e-15
+    assert np.isnan(mod.rms_by_load(err, load, np.zeros(5, dtype=bool))["below"][1])
