@@ -979,6 +979,65 @@ def unload_split_table(engines: list[str], scenario: str, times_s: list[float]) 
 
 
 
+def law_terms(gain: tuple[float, float], com_m: np.ndarray, com_vel_mps: np.ndarray, com_ref_m: np.ndarray,
+              com_ref_vel_mps: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """The feedback of (6) on one axis, u - mu = K (x_hat - phi), split into its position term
+    k_p (c - c_ref) and its velocity term k_v (cd - cd_ref) (m, per sample)."""
+    kp, kv = float(gain[0]), float(gain[1])
+    return (kp * (np.asarray(com_m, dtype=float) - np.asarray(com_ref_m, dtype=float)),
+            kv * (np.asarray(com_vel_mps, dtype=float) - np.asarray(com_ref_vel_mps, dtype=float)))
+
+
+def walk_margin_table(engines: list[str], scenario: str = WALK, compare_at_s: tuple[float, ...] = (3.92, 3.94, 3.96)) -> None:
+    """The walk's min support margin per engine: the first lift-off after the push (the measured
+    contact flag turning off), the commanded ZMP's margin at the next sample and its smallest value
+    in the 0.1 s after, the measured min margin (time, ms after that lift-off, measured - commanded
+    ZMP y there), and at ``compare_at_s`` (equal times on both engines) the CoM y error, its velocity
+    error and u - mu in y split into the law's position and velocity terms (:func:`law_terms`)."""
+    from wholebody.gait.support_region import signed_margin
+    from wholebody.scenario.loader import load_scenario
+    from wholebody.scenario.runner import TalosRun
+    from wholebody.scenario.schema import with_engine
+
+    print("| engine | lift-off after the push [s] (foot) | commanded margin at the first sample without that contact / its min in the 0.1 s after [mm] | "
+          "min margin [mm] (at [s], ms after the lift-off) | commanded margin there / measured - commanded y there [mm] | "
+          "at t [s]: CoM y error [mm], velocity error [mm/s]; u - mu y = position + velocity term [mm] |")
+    print("|---|---|---|---|---|---|")
+    for engine in engines:
+        run = TalosRun(with_engine(load_scenario(LIBRARY / f"{WALKS.get(scenario, scenario)}.yaml"), engine))
+        ts = run.run_to_end().timeseries
+        ref, gain = run.controller._reference, run.controller.law.K_y
+        t = ts["time_s"]
+        n = len(t)
+        pushed = np.flatnonzero(np.any(ts["push_force_n"] != 0.0, axis=1))
+        offs = []
+        for side in ("left", "right"):
+            c = np.asarray(ts[f"contact_{side}"], dtype=bool)
+            offs += [(int(k), side) for k in np.flatnonzero(c[:-1] & ~c[1:]) + 1 if k > pushed[0]]
+        k_off, side = min(offs)
+
+        def cmd_margin(k: int) -> float:
+            poly = ts["support_polygon_m"][k]
+            poly = poly[np.isfinite(poly[:, 0])]
+            u = ts["zmp_cmd_m"][k]
+            return float(signed_margin((float(u[0]), float(u[1])), poly))
+
+        window = range(k_off, min(k_off + 100, n))
+        cmin = min(cmd_margin(k) for k in window)
+        km = int(np.nanargmin(ts["support_margin_m"]))
+        pos, vel = law_terms(gain, ts["com_meas_m"][:, 1], ts["com_vel_meas_mps"][:, 1], ref.com_m[:n, 1], ref.com_vel_mps[:n, 1])
+        cells = []
+        for tt in compare_at_s:
+            k = int(np.searchsorted(t, tt))
+            cells.append(f"{t[k]:.2f}: {1e3 * (ts['com_meas_m'][k, 1] - ref.com_m[k, 1]):.1f}, "
+                         f"{1e3 * (ts['com_vel_meas_mps'][k, 1] - ref.com_vel_mps[k, 1]):.1f}; "
+                         f"{1e3 * (ts['zmp_cmd_m'][k, 1] - ref.zmp_m[k, 1]):.1f} = {1e3 * pos[k]:.1f} + {1e3 * vel[k]:.1f}")
+        print(f"| {engine} | {t[k_off]:.3f} ({side}) | {1e3 * cmd_margin(k_off):.1f} / {1e3 * cmin:.1f} | "
+              f"{1e3 * ts['support_margin_m'][km]:.1f} ({t[km]:.3f}, {int(round(1e3 * (t[km] - t[k_off])))}) | "
+              f"{1e3 * cmd_margin(km):.1f} / {1e3 * (ts['zmp_contacts_m'][km, 1] - ts['zmp_cmd_m'][km, 1]):.1f} | {'; '.join(cells)} |", flush=True)
+
+
+
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--engines", default="pybullet,mujoco")
@@ -1006,6 +1065,8 @@ def main() -> None:
                     help="the viscous creep law v = c F_t fitted on the walk's stances, each SCENARIOS stance predicted")
     ap.add_argument("--unload-split", metavar="SCENARIO",
                     help="a standing y-push scenario: x cmd-vs-meas RMS split by the right foot's load, the x peak, the feet's load split")
+    ap.add_argument("--walk-margin", action="store_true",
+                    help="the walk's min margin: lift-off, commanded margin, the law's terms at equal times")
     ap.add_argument("--noslip", action="store_true", help="--slip-events: also MuJoCo with noslip_iterations 10")
     ap.add_argument("--dither", choices=("com", "zmp"), help="the plant response: dither on the commanded CoM or ZMP")
     ap.add_argument("--axes", default="x,y")
@@ -1035,6 +1096,8 @@ def main() -> None:
         creep_law_table(engines, [w.strip() for w in args.creep_law.split(",")])
     if args.unload_split:
         unload_split_table(engines, args.unload_split, [3.0, 3.3, 3.4, 3.5])
+    if args.walk_margin:
+        walk_margin_table(engines)
     if args.survival_scan:
         parts = args.survival_scan.split(":")
         profile = parts[0] if len(parts) == 3 else "rectangle"

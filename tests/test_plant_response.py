@@ -260,3 +260,21 @@ def test_rms_by_load_splits_the_error_by_the_foot_load():
     assert r["below"][0] == 2 and abs(r["below"][1] - 1e-3) < 1e-15
     assert r["above"][0] == 2 and abs(r["above"][1] - 1e-4) < 1e-15
     assert np.isnan(mod.rms_by_load(err, load, np.zeros(5, dtype=bool))["below"][1])
+
+
+def test_law_terms_add_up_to_the_tracking_law():
+    """The position and velocity terms with the robust gain on Talos add up to the project's
+    TrackingLaw.zmp_command minus mu on y (1e-15 m), and each is its gain times its error."""
+    from wholebody.body.model import load_robot_model
+    from wholebody.control.robust import design_gains
+
+    mod = _module()
+    law = design_gains("robust", load_robot_model("talos").robot_params()).law
+    rng = np.random.default_rng(3)
+    c, cd, r, rd, mu = rng.normal(0.0, 0.01, (5, 50))
+    pos, vel = mod.law_terms(law.K_y, c, cd, r, rd)
+    for k in range(50):
+        u = law.zmp_command(np.array([0.0, mu[k]]), np.array([[0.0, 0.0], [r[k], rd[k]]]), np.array([[0.0, 0.0], [c[k], cd[k]]]))
+        assert abs(u[1] - mu[k] - (pos[k] + vel[k])) < 1e-15
+    np.testing.assert_allclose(vel, law.K_y[1] * (cd - rd), rtol=1e-15)
+    assert law.K_y[1] > 0.1 and law.K_y[0] > 1.0
