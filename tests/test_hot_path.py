@@ -457,3 +457,61 @@ def test_controller_reference_rows_as_floats_equal_the_array_rows():
             assert zmp[k] == ref.zmp_m[k].tolist()
     finally:
         run.close()
+
+
+def _python_contact_wrenches(b):
+    """foot_contact_wrenches on the Python code (the compiled sums switched off)."""
+    compiled, b._compiled = b._compiled, None
+    try:
+        return b.foot_contact_wrenches()
+    finally:
+        b._compiled = compiled
+
+
+def test_compiled_contact_sums_equal_the_python_code():
+    """The compiled per-foot contact sums (wholebody/sim/_mujoco_readout.pyx, built by setup.py)
+    give the Python code's numbers (==) while the contacts change: standing, a push rolling the
+    feet, a foot lifted off the floor, the robot in the air."""
+    pytest.importorskip("mujoco")
+    from wholebody.body.model import load_robot_model
+    from wholebody.sim.engines import default_settings
+    from wholebody.sim.mujoco_backend import MuJoCoBackend, _compiled_readout
+
+    if _compiled_readout() is None:
+        pytest.skip("the compiled readout is not built (pip install -e . or python setup.py build_ext --inplace)")
+    model = load_robot_model("talos")
+    b = MuJoCoBackend(model, model.half_sitting, default_settings("mujoco", 1e-3))
+    assert b._compiled is not None
+    counts, one_foot = set(), 0
+    for k in range(400):
+        if 100 <= k < 250:  # a lateral push at the base: the feet roll, one side unloads
+            b.apply_force(np.array([20.0, -160.0, 0.0]), b.d.xipos[b.root_body])
+        b.step()
+        got, ref = b.foot_contact_wrenches(), _python_contact_wrenches(b)
+        assert got == ref or all(  # NaN (no contact on a side) compares unequal: compare the rest
+            g[0] == r[0] and g[3] == r[3] and (math.isnan(g[1]) and math.isnan(r[1]) or g[1:3] == r[1:3])
+            for g, r in zip(got.values(), ref.values()))
+        counts.add(int(b.d.ncon))
+        one_foot += (got["left"][0] == 0.0) != (got["right"][0] == 0.0)
+    assert len(counts) >= 2  # the number of contacts changed during the run
+    q = model.half_sitting.copy()
+    q[2] += 0.5  # in the air: no contact at all
+    b.reset_configuration(q)
+    b.step()
+    assert b.d.ncon == 0 and b.foot_contact_wrenches() == b.foot_contact_wrenches()  # no NaN sums
+    assert b.foot_contact_wrenches()["left"][0] == 0.0 and math.isnan(b.foot_contact_wrenches()["left"][1])
+
+
+def test_a_stale_compiled_readout_is_not_used(monkeypatch):
+    """An extension built from another version of the .pyx is ignored (the Python code runs)."""
+    import sys
+    import types
+
+    from wholebody.sim import mujoco_backend
+
+    stale = types.SimpleNamespace(KERNEL_VERSION=mujoco_backend.KERNEL_VERSION - 1)
+    monkeypatch.setitem(sys.modules, "wholebody.sim._mujoco_readout", stale)
+    assert mujoco_backend._compiled_readout() is None
+    monkeypatch.setitem(sys.modules, "wholebody.sim._mujoco_readout", types.SimpleNamespace(
+        KERNEL_VERSION=mujoco_backend.KERNEL_VERSION, foot_contact_sums=None))
+    assert mujoco_backend._compiled_readout() is not None

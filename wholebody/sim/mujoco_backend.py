@@ -34,6 +34,21 @@ from .mujoco_model import SIDES, MuJoCoSettings, _mujoco, build_talos_spec
 if TYPE_CHECKING:
     from ..body.model import RobotModel
 
+KERNEL_VERSION = 1
+"""The version of :mod:`wholebody.sim._mujoco_readout` this code was written for."""
+
+
+def _compiled_readout() -> Any:
+    """The compiled contact sums (setup.py builds them), or None: not built, or built from an
+    older source (then the Python code runs; the numbers are the same)."""
+    import importlib
+
+    try:
+        _mujoco_readout = importlib.import_module(f"{__package__}._mujoco_readout")
+    except ImportError:
+        return None
+    return _mujoco_readout if getattr(_mujoco_readout, "KERNEL_VERSION", None) == KERNEL_VERSION else None
+
 
 class MuJoCoBackend:
     """One MuJoCo model + data holding the robot on a floor.
@@ -100,6 +115,10 @@ class MuJoCoBackend:
         self._torque_adr = {s: m.sensor_adr[mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_SENSOR, f"{s}_ankle_torque")]
                             for s in SIDES}
         self._foot_mass = {s: float(m.body_subtreemass[self.foot_body[s]]) for s in SIDES}
+        # per geom: -1 not a foot, 0 left, 1 right (the compiled contact sums' lookup)
+        self._side_code = np.full(m.ngeom, -1, dtype=np.int32)
+        for g, s in self._foot_side_of_geom.items():
+            self._side_code[g] = SIDES.index(s)
         self._cache_views()
 
     def _cache_views(self) -> None:
@@ -123,6 +142,7 @@ class MuJoCoBackend:
         self._q_take = np.concatenate([[0, 1, 2, 4, 5, 6, 3], self.mj_q_indices]) if whole else None
         self._v_take = np.concatenate([[3, 4, 5], self.mj_v_indices]) if whole else None
         self._contact_force = mujoco.mj_contactForce
+        self._compiled = _compiled_readout()
         self._obj_body = int(mujoco.mjtObj.mjOBJ_BODY)
         self._elliptic = int(m.opt.cone) == int(mujoco.mjtCone.mjCONE_ELLIPTIC)
         self._ft: dict[str, tuple] = {}
@@ -310,7 +330,15 @@ class MuJoCoBackend:
         """Per side :func:`~wholebody.sim.zmp.foot_contact_wrench` of :meth:`foot_contacts`
         (normal force, CoP x, y, total force on the foot in the world), in one pass over the
         contacts without building the point lists: the same float operations in the same order
-        (``tests/test_hot_path.py`` checks ``==``)."""
+        (``tests/test_hot_path.py`` checks ``==``); with elliptic cones, the compiled sums of
+        :mod:`wholebody.sim._mujoco_readout` when they are built (the same operations: ``==``)."""
+        if self._compiled is not None and self._elliptic:
+            d = self.d
+            con = d.contact
+            sums = self._compiled.foot_contact_sums(con.geom, con.frame, con.pos, con.dim, con.efc_address,
+                                                    d.efc_force, self._side_code, self.floor_geom)
+            if sums is not None:
+                return _wrenches_of_sums(*sums)
         lz = lsx = lsy = lfx = lfy = lfz = 0.0
         rz = rsx = rsy = rfx = rfy = rfz = 0.0
         for side, x, y, _, fn, fx, fy, fz in self._foot_contact_rows():
@@ -423,6 +451,14 @@ class MuJoCoBackend:
 
     def close(self) -> None:
         """Nothing to release (kept for the backend interface)."""
+
+
+def _wrenches_of_sums(lz: float, lsx: float, lsy: float, lfx: float, lfy: float, lfz: float,
+                      rz: float, rsx: float, rsy: float, rfx: float, rfy: float, rfz: float) -> dict:
+    """:meth:`MuJoCoBackend.foot_contact_wrenches`' result from the compiled per-foot sums."""
+    nan = math.nan
+    return {"left": (0.0, nan, nan, (lfx, lfy, lfz)) if lz <= 0.0 else (lz, lsx / lz, lsy / lz, (lfx, lfy, lfz)),
+            "right": (0.0, nan, nan, (rfx, rfy, rfz)) if rz <= 0.0 else (rz, rsx / rz, rsy / rz, (rfx, rfy, rfz))}
 
 
 def _cross(a0: float, a1: float, a2: float, b0: float, b1: float, b2: float) -> tuple[float, float, float]:

@@ -1,0 +1,24 @@
+"""Build of the optional compiled hot path (issue 11, speed): ``wholebody/sim/_mujoco_readout.pyx``.
+
+Everything else is in pyproject.toml. The extension is optional: where it cannot be built (no C
+compiler), the install goes on and the MuJoCo backend runs its Python code (the same numbers).
+``-ffp-contract=off``: no fused multiply-add, so the compiled sums round like Python's floats.
+In a source tree used without installing (``WHOLEBODY_SRC``): ``python setup.py build_ext --inplace``.
+"""
+
+from setuptools import Extension, setup
+
+try:
+    from Cython.Build import cythonize
+except ImportError:  # pragma: no cover - Cython is a build requirement (pyproject.toml)
+    cythonize = None
+
+extensions = []
+if cythonize is not None:
+    extensions = cythonize(
+        [Extension("wholebody.sim._mujoco_readout", ["wholebody/sim/_mujoco_readout.pyx"],
+                   extra_compile_args=["-O2", "-ffp-contract=off"], optional=True)],
+        compiler_directives={"language_level": "3"},
+    )
+
+setup(ext_modules=extensions)
