@@ -468,10 +468,22 @@ def _python_contact_wrenches(b):
         b._compiled = compiled
 
 
-def test_compiled_contact_sums_equal_the_python_code():
-    """The compiled per-foot contact sums (wholebody/sim/_mujoco_readout.pyx, built by setup.py)
-    give the Python code's numbers (==) while the contacts change: standing, a push rolling the
-    feet, a foot lifted off the floor, the robot in the air."""
+def _python_ankle_wrench(b, side):
+    """ankle_floor_wrench on the Python floats (the compiled wrench switched off)."""
+    compiled, b._ft_compiled = b._ft_compiled, None
+    try:
+        return b.ankle_floor_wrench(side)
+    finally:
+        b._ft_compiled = compiled
+
+
+@pytest.mark.parametrize("foot_inertia", [True, False])
+def test_compiled_contact_sums_and_ankle_wrench_equal_the_python_code(foot_inertia):
+    """The compiled per-foot contact sums and ankle F/T wrench (wholebody/sim/_mujoco_readout.pyx,
+    built by setup.py) give the Python code's numbers (==) while the contacts change: standing,
+    a push rolling the feet, one side unloading, the robot in the air."""
+    from dataclasses import replace
+
     pytest.importorskip("mujoco")
     from wholebody.body.model import load_robot_model
     from wholebody.sim.engines import default_settings
@@ -480,9 +492,10 @@ def test_compiled_contact_sums_equal_the_python_code():
     if _compiled_readout() is None:
         pytest.skip("the compiled readout is not built (pip install -e . or python setup.py build_ext --inplace)")
     model = load_robot_model("talos")
-    b = MuJoCoBackend(model, model.half_sitting, default_settings("mujoco", 1e-3))
-    assert b._compiled is not None
-    counts, one_foot = set(), 0
+    settings = replace(default_settings("mujoco", 1e-3), ft_foot_inertia=foot_inertia)
+    b = MuJoCoBackend(model, model.half_sitting, settings)
+    assert b._compiled is not None and b._ft_compiled is not None
+    counts = set()
     for k in range(400):
         if 100 <= k < 250:  # a lateral push at the base: the feet roll, one side unloads
             b.apply_force(np.array([20.0, -160.0, 0.0]), b.d.xipos[b.root_body])
@@ -491,8 +504,9 @@ def test_compiled_contact_sums_equal_the_python_code():
         assert got == ref or all(  # NaN (no contact on a side) compares unequal: compare the rest
             g[0] == r[0] and g[3] == r[3] and (math.isnan(g[1]) and math.isnan(r[1]) or g[1:3] == r[1:3])
             for g, r in zip(got.values(), ref.values()))
+        for side in ("left", "right"):
+            assert b.ankle_floor_wrench(side) == _python_ankle_wrench(b, side)
         counts.add(int(b.d.ncon))
-        one_foot += (got["left"][0] == 0.0) != (got["right"][0] == 0.0)
     assert len(counts) >= 2  # the number of contacts changed during the run
     q = model.half_sitting.copy()
     q[2] += 0.5  # in the air: no contact at all

@@ -34,7 +34,7 @@ from .mujoco_model import SIDES, MuJoCoSettings, _mujoco, build_talos_spec
 if TYPE_CHECKING:
     from ..body.model import RobotModel
 
-KERNEL_VERSION = 1
+KERNEL_VERSION = 2
 """The version of :mod:`wholebody.sim._mujoco_readout` this code was written for."""
 
 
@@ -70,7 +70,6 @@ class MuJoCoBackend:
         self._compile()
         self._pushed: set[int] = set()
         self._wrench = np.zeros(6)
-        self._acc = np.zeros(6)
         self._target = np.zeros(self.m.nu)
         self._integral = np.zeros(self.m.nu)
         s = self.settings
@@ -145,6 +144,7 @@ class MuJoCoBackend:
         self._compiled = _compiled_readout()
         self._obj_body = int(mujoco.mjtObj.mjOBJ_BODY)
         self._elliptic = int(m.opt.cone) == int(mujoco.mjtCone.mjCONE_ELLIPTIC)
+        self._acc = np.zeros(6)  # mj_objectAcceleration's output (angular, linear)
         self._ft: dict[str, tuple] = {}
         for side in SIDES:
             site, body = self._site[side], self.foot_body[side]
@@ -155,6 +155,14 @@ class MuJoCoBackend:
         self._inertia = {s: tuple(float(v) for v in m.body_inertia[self.foot_body[s]]) for s in SIDES}
         self._ft_sensor = {s: (d.sensordata[self._force_adr[s]:self._force_adr[s] + 6]
                                if self._torque_adr[s] == self._force_adr[s] + 3 else None) for s in SIDES}
+        # the compiled ankle wrench holds the same views (and self._acc, filled before each call)
+        self._ft_compiled = None
+        if self._compiled is not None:
+            st = self.settings
+            self._ft_compiled = {s: self._compiled.AnkleWrench(
+                R, force_s, torque_s, site_pos, Ri, self._inertia[s], w, com, self._acc, mass,
+                st.gravity_mps2, st.ft_foot_inertia).wrench
+                for s, (R, force_s, torque_s, site_pos, body, mass, Ri, _, w, com) in self._ft.items()}
 
     @property
     def actuator_lag_s(self) -> float:
@@ -389,7 +397,12 @@ class MuJoCoBackend:
         (a_c = alpha = omega = 0), as on PyBullet. ``sole_rows`` is unused."""
         # hot path (twice a step), on Python floats: the 3x3 products summed left to right (numpy's
         # BLAS products may fuse or reorder them: the results differ from the array code in the
-        # last bits, <= 1e-12 N / N m, tests/test_hot_path.py); the F/T ZMP is recorded, never fed back
+        # last bits, <= 1e-12 N / N m, tests/test_hot_path.py); the F/T ZMP is recorded, never fed back.
+        # Compiled (wholebody/sim/_mujoco_readout.pyx) when built: the same operations (==)
+        if self._ft_compiled is not None:
+            if self.settings.ft_foot_inertia:
+                self._object_acceleration(self.m, self.d, self._obj_body, self._ft[side][4], self._acc, 0)
+            return self._ft_compiled[side]()
         R, force_s, torque_s, site_pos, body, mass, Ri, inertia_col, w, com = self._ft[side]
         (a00, a01, a02), (a10, a11, a12), (a20, a21, a22) = R.tolist()
         wrench_s = self._ft_sensor[side]
