@@ -88,9 +88,13 @@ def test_the_force_lead_shortens_the_rectangle_error_under_3ms_of_delay():
         assert not r.fell
         return r.summary["zmp"]["x"]["commanded_vs_measured_rms_pushes_m"]
 
-    base, lead = rms({}), rms({"force_lead_x_s2": 3e-5})
+    # the schedule's PyBullet standing setting (x lead 3e-5) is the default at 3 ms: push_schedule false
+    # gives the schedule alone; given explicitly the lead is the same as the default
+    base = rms({"push_schedule": False})
+    lead, default = rms({"push_schedule": False, "force_lead_x_s2": 3e-5}), rms({})
     assert base == pytest.approx(3.43e-3, abs=0.2e-3)
     assert lead < 2.6e-3 and lead < 0.8 * base
+    assert default < 2.6e-3 and default < 0.8 * base
 
 
 def test_the_identification_recovers_a_known_step_response():
@@ -155,3 +159,60 @@ def test_walks_do_not_get_the_lead():
         finally:
             run.close()
     assert observers["stand"] is not None and observers["walk"] is None
+
+
+def test_the_standing_push_settings_are_per_engine_and_only_at_the_measured_delay():
+    from wholebody.control.delay_schedule import StandingPushSettings, standing_push_settings
+
+    table = {3: StandingPushSettings(k_zmp=(4.0, 3.0), force_lead_s2=(3.0e-5, 2.0e-5))}
+    assert standing_push_settings(table, 3) is table[3]
+    assert standing_push_settings(table, 0) is None and standing_push_settings(table, 10) is None
+    assert standing_push_settings(None, 3) is None
+    with pytest.raises(ParameterError, match="observer_order"):
+        InnerLoopGains(observer_order=3)
+
+
+def test_a_second_order_observer_filters_more_and_still_converges():
+    # two first-order stages at the same cut-off: the same steady state, less of a white input
+    rng = np.random.default_rng(0)
+    n = 3000
+    out = {}
+    for order in (1, 2):
+        loop = ZmpInnerLoop(InnerLoopGains(observer_order=order), 90.0, 3.34, 1e-3)
+        loop.reset(np.zeros(3), np.zeros(3))
+        vel = np.zeros((n, 3))
+        vel[:, 0] = rng.normal(0.0, 0.7e-3, n)  # the estimated CoM velocity's white error, ~0.7 mm/s
+        zmp = np.zeros((n, 2))
+        zmp[:, 1] = 0.01  # a constant 10 mm ZMP offset: f = -m w0^2 c + ... = m w0^2 p in y
+        out[order] = np.array([loop.observe(zmp[k], np.zeros(3), vel[k]) for k in range(n)])
+    for order in (1, 2):
+        assert out[order][-1, 1] == pytest.approx(90.0 * 3.34**2 * 0.01, rel=1e-6)
+    noise1, noise2 = np.std(out[1][500:, 0]), np.std(out[2][500:, 0])
+    assert noise2 < 0.6 * noise1  # measured ~0.4 x: the differenced white velocity is mostly high frequency
+
+
+@pytest.mark.physics
+@pytest.mark.parametrize("engine", ["pybullet", "mujoco"])
+def test_the_delay_schedule_applies_the_engine_setting_when_standing_only(engine):
+    from wholebody.scenario.runner import TalosRun
+    from wholebody.scenario.schema import validate_scenario, with_engine
+
+    seen = {}
+    for name, extra in (("stand 3 ms", {}), ("walk 3 ms", {"gait": {"type": "walk", "n_steps": 2}}),
+                        ("stand 0 ms", {"sensing": {"delay_ms": 0}}),
+                        ("off", {"controller_options": {"push_schedule": False}})):
+        data = {"robot": "talos", "controller": "robust", "duration_s": 0.05, "sensing": {"delay_ms": 3}, **extra}
+        run = TalosRun(with_engine(validate_scenario(data), engine))
+        try:
+            inner = run.controller._inner
+            seen[name] = (run.controller.push_settings, inner.gains.observer_order, tuple(inner.k_zmp),
+                          inner.force_observer is not None)
+        finally:
+            run.close()
+    settings = seen["stand 3 ms"][0]
+    assert settings is not None and set(run.backend.standing_push_settings) == {3}  # measured at 3 ms only and seen["stand 3 ms"][2] == settings.k_zmp
+    assert seen["stand 3 ms"][1] == settings.observer_order
+    assert seen["stand 3 ms"][3] == (engine == "pybullet")  # the lead (and its observer) on PyBullet only
+    for name in ("walk 3 ms", "stand 0 ms", "off"):
+        assert seen[name][0] is None and seen[name][1] == 1 and not seen[name][3]
+    assert seen["off"][2] == (4.0, 0.0)  # the schedule alone: k_zmp (4, 0) at 3 ms

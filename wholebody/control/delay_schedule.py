@@ -20,10 +20,19 @@ With a delay of d >= 1 samples the inner loop therefore changes design:
   :meth:`~wholebody.control.inner_loop.ZmpInnerLoop._u_at_measurement`).
 
 At d = 0 nothing changes (today's gains, bit-identical numbers).
+
+For standing (not walks) at the delays where it was measured, a per-engine push-response setting
+(:class:`StandingPushSettings`, per engine: each simulation backend's ``standing_push_settings``,
+handed over as ``ControllerContext.standing_push_settings`` like its servo lag) is added on top: the push-force lead of :mod:`.zmp_force_observer`,
+a residual ZMP servo in y, the momentum observer's order. It was chosen on each engine's measured
+100 N rectangles under the nominal profile with 3 ms (docs/realism.md, "The 3 ms rectangle by
+default"): the engines answer a push differently (PyBullet's ZMP jumps at the push's first
+sample, MuJoCo's rises over ~35 ms), so one setting does not serve both.
 """
 
 from __future__ import annotations
 
+from collections.abc import Mapping
 from dataclasses import dataclass
 
 K_Z_NUMERATOR_PER_S = (3.5, 3.5)
@@ -37,6 +46,30 @@ def ADMITTANCE_SCALE(d: int) -> float:  # noqa: N802 (a schedule, like the const
 
 K_ZMP_SCHEDULE = {1: (8.0, 2.0), 2: (4.0, 0.0), 3: (4.0, 0.0)}
 """Residual ZMP servo gain per axis (x, y) by delay in samples; 0 beyond."""
+
+
+@dataclass(frozen=True)
+class StandingPushSettings:
+    """The standing push-response part of the schedule for one engine and delay.
+
+    Attributes:
+        k_zmp: residual ZMP servo gain per axis (x, y), replacing :data:`K_ZMP_SCHEDULE`'s.
+        force_lead_s2: tau_f^2 of the push-force lead per axis (x, y) [s^2] (0: off).
+        observer_order: the momentum observer's low-pass order (1 or 2, ``InnerLoopGains``).
+        observer_cutoff_hz: its cut-off per stage [Hz]; None: ``InnerLoopGains``' (40 Hz).
+    """
+
+    k_zmp: tuple[float, float]
+    force_lead_s2: tuple[float, float] = (0.0, 0.0)
+    observer_order: int = 1
+    observer_cutoff_hz: float | None = None
+
+
+def standing_push_settings(table: Mapping[int, StandingPushSettings] | None,
+                           delay_samples: int) -> StandingPushSettings | None:
+    """The engine's settings for ``delay_samples`` from its ``table`` (``ControllerContext.standing_push_settings``,
+    given by the simulation backend as its servo lag is), or None (no table, or a delay it has no entry for)."""
+    return None if table is None else table.get(int(delay_samples))
 
 
 @dataclass(frozen=True)

@@ -68,6 +68,9 @@ class InnerLoopGains:
             + (tau_f^2 / m) f with f the ZMP-based push estimate; not while u is clamped, and
             dropped for walks and at a capture step (:meth:`ZmpInnerLoop.drop_force_lead`).
         force_lead_crossover_hz: crossover of that estimate's complementary filter [Hz].
+        observer_order: 1 (default): f_hat is f_raw through one first-order low-pass at
+            ``observer_cutoff_hz``; 2: through two in series (less of the differenced velocity's
+            white noise in f_hat: the delay schedule's MuJoCo setting, :mod:`.delay_schedule`).
     """
 
     observer_cutoff_hz: float = 40.0
@@ -86,12 +89,15 @@ class InnerLoopGains:
     force_lead_x_s2: float = 0.0
     force_lead_y_s2: float = 0.0
     force_lead_crossover_hz: float = 3.0
+    observer_order: int = 1
 
     def __post_init__(self) -> None:
         for name in ("observer_cutoff_hz", "support_margin_m", "guard_force_n"):
             v = getattr(self, name)
             if not math.isfinite(v) or v <= 0:
                 raise ParameterError(name, f"must be a finite positive number, got {v!r}")
+        if self.observer_order not in (1, 2):
+            raise ParameterError("observer_order", f"must be 1 or 2, got {self.observer_order!r}")
         if self.guard_trigger not in GUARD_TRIGGERS:
             raise ParameterError("guard_trigger", f"must be one of {', '.join(GUARD_TRIGGERS)}, "
                                                   f"got {self.guard_trigger!r}")
@@ -145,6 +151,7 @@ class ZmpInnerLoop:
         self.c_cmd = np.zeros(2)
         self.cd_cmd = np.zeros(2)
         self.f_hat = np.zeros(2)
+        self._f_stage = np.zeros(2)
         self._cd_prev: np.ndarray | None = None
         self._guard_until_s = -math.inf
         self._time_s = 0.0
@@ -169,6 +176,7 @@ class ZmpInnerLoop:
         self.c_cmd = np.asarray(com_in_world_m, dtype=float)[:2].copy()
         self.cd_cmd = np.asarray(com_vel_in_world_mps, dtype=float)[:2].copy()
         self.f_hat = np.zeros(2)
+        self._f_stage = np.zeros(2)
         self._cd_prev = None
         self._guard_until_s = -math.inf
         self._time_s = 0.0
@@ -188,6 +196,8 @@ class ZmpInnerLoop:
         the physical CoM target stays where it was. None: nothing."""
         if delta_m is not None:
             self.c_cmd = self.c_cmd - np.asarray(delta_m, dtype=float)[:2]
+            if self.force_observer is not None:
+                self.force_observer.shift_frame(delta_m)
 
     def hull(self, support_polygon_m: np.ndarray, margin_m: float | None = None) -> np.ndarray:
         """The convex hull of a support polygon, shrunk by ``margin_m`` if given (cached while
@@ -233,6 +243,10 @@ class ZmpInnerLoop:
             (h0, h1), dt, w2, m, a = self.f_hat.tolist(), self.dt_s, self.omega0**2, self.mass_kg, self._alpha
             r0 = m * (w2 * (p0 - c0) + (v0 - q0) / dt)
             r1 = m * (w2 * (p1 - c1) + (v1 - q1) / dt)
+            if self.gains.observer_order == 2:  # a first stage before the low-pass into f_hat
+                s0, s1 = self._f_stage.tolist()
+                r0, r1 = s0 + a * (r0 - s0), s1 + a * (r1 - s1)
+                self._f_stage = np.array((r0, r1))
             self.f_hat = np.array((h0 + a * (r0 - h0), h1 + a * (r1 - h1)))
         self._cd_prev = cd.copy()
         return self.f_hat.copy()

@@ -44,6 +44,9 @@ class ControllerContext:
             every :class:`MeasuredState` the controller receives is this old.
         actuator_lag_s: the joint servos' ramp-following lag as the engine's actuator model
             gives it (PyBullet: dt / positionGain; MuJoCo servos: servo_time_constant_s), None if unknown.
+        standing_push_settings: the delay schedule's standing push settings for this engine, per
+            delay in samples (:class:`~wholebody.control.delay_schedule.StandingPushSettings`, the
+            backend's ``standing_push_settings``), None if unknown (then none are applied).
     """
 
     params: RobotParams
@@ -61,6 +64,7 @@ class ControllerContext:
     options: Mapping[str, Any] = field(default_factory=dict)
     sensing_delay_s: float = 0.0
     actuator_lag_s: float | None = None
+    standing_push_settings: Mapping[int, Any] | None = None
 
 
 @fast_init  # built every step: one dict update instead of a setattr per field

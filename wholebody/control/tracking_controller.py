@@ -33,7 +33,7 @@ import numpy as np
 from ..exceptions import ParameterError
 from ..gait import support_region
 from ..lipm import discretize
-from .delay_schedule import delay_gains
+from .delay_schedule import delay_gains, standing_push_settings
 from .inner_loop import InnerLoopGains, ZmpInnerLoop
 from .interface import BodyTargets, ControllerContext, MeasuredState
 from .contact_stage import PART_CONFIGS, ContactStage, ContactStageConfig
@@ -80,7 +80,7 @@ STEP_OPTION_NAMES = tuple(f.name for f in fields(CaptureStepOptions))
 OPTION_NAMES = ("observer_cutoff_hz", "k_z_per_s", "k_zmp", "capture_margin_m", "support_margin_m", "guard",
                 "guard_trigger", "guard_margin_m", "guard_return_rate_per_s", "guard_hold_s", "guard_force_n",
                 "actuator_lead_s", "align_zmp_error", "force_lead_x_s2", "force_lead_y_s2",
-                "force_lead_crossover_hz", "delay_schedule", "design_delay_ms",
+                "force_lead_crossover_hz", "observer_order", "delay_schedule", "push_schedule", "design_delay_ms",
                 "schedule_gain_scale", "polygon") + STEP_OPTION_NAMES
 OPTION_NAMES = OPTION_NAMES + tuple(f.name for cls in PART_CONFIGS + (ComBiasConfig, WalkFeedforwardConfig)
                                     for f in fields(cls))
@@ -96,6 +96,7 @@ _OPTION_TYPES = {f.name: _type_name(f.type) for cls in (InnerLoopGains, CaptureS
                  for f in fields(cls)}
 _OPTION_TYPES["polygon"] = "str"
 _OPTION_TYPES["delay_schedule"] = "bool"
+_OPTION_TYPES["push_schedule"] = "bool"
 _OPTION_TYPES["design_delay_ms"] = "int | None"
 _OPTION_TYPES["schedule_gain_scale"] = "float"
 _TYPE_WORDS = {"float": "a number", "float | None": "a number or null", "int": "an integer",
@@ -147,7 +148,7 @@ class TrackingController:
     :class:`~wholebody.control.inner_loop.InnerLoopGains`, of :class:`CaptureStepOptions`, of the
     contact stage's six part configs (:data:`~wholebody.control.contact_stage.PART_CONFIGS`:
     stance anchor, ZMP low-pass, foot admittance, force difference, wrench distribution, CoP
-    admittance), the delay schedule's ``delay_schedule``, ``design_delay_ms``,
+    admittance), the delay schedule's ``delay_schedule``, ``push_schedule`` (its standing push settings), ``design_delay_ms``,
     ``schedule_gain_scale``, the walking-with-delay part's
     (:class:`~wholebody.control.walk_feedforward.WalkFeedforwardConfig`), and ``polygon``: ``"planned"``
     (default: clamp u into the gait's support region, the feet flat where the plan puts them)
@@ -165,6 +166,8 @@ class TrackingController:
         self._delay_schedule = options.pop("delay_schedule", True)
         self._design_delay_ms = options.pop("design_delay_ms", None)
         self._schedule_gain_scale = float(options.pop("schedule_gain_scale", 1.0))
+        # its per-engine standing push settings (:data:`~.delay_schedule.STANDING_PUSH_SETTINGS`)
+        self._push_schedule = options.pop("push_schedule", True)
         if not self._schedule_gain_scale >= 0.0:
             raise ParameterError("controller_options.schedule_gain_scale", "must be >= 0")
         self._explicit = frozenset(options)
@@ -202,14 +205,25 @@ class TrackingController:
         if self._polygon_mode is None:
             self._polygon_mode = "planned"
         delay_samples = int(round(float(context.sensing_delay_s) / self.dt_s))
-        self._inner = ZmpInnerLoop(self._gains, params.mass_kg, params.omega0, self.dt_s, delay_samples)
         design = delay_samples if self._design_delay_ms is None else int(round(self._design_delay_ms * 1e-3 / self.dt_s))
+        # standing with delay: the per-engine push settings of the schedule (options given explicitly win)
+        push = (standing_push_settings(context.standing_push_settings, design)
+                if self._delay_schedule and self._push_schedule and not self._reference.is_walking else None)
+        self.push_settings = push
+        gains = self._gains
+        if push is not None:
+            chosen = {"force_lead_x_s2": push.force_lead_s2[0], "force_lead_y_s2": push.force_lead_s2[1],
+                      "observer_order": push.observer_order}
+            if push.observer_cutoff_hz is not None:
+                chosen["observer_cutoff_hz"] = push.observer_cutoff_hz
+            gains = replace(gains, **{k: v for k, v in chosen.items() if k not in self._explicit})
+        self._inner = ZmpInnerLoop(gains, params.mass_kg, params.omega0, self.dt_s, delay_samples)
         self.delay_gains = delay_gains(design, context.actuator_lag_s,
                                        self._gains.k_z_per_s) if self._delay_schedule else None
         if self.delay_gains is not None:  # options given explicitly win over the schedule
             g, a = self.delay_gains, self._schedule_gain_scale
             if "k_zmp" not in self._explicit:
-                self._inner.k_zmp = a * np.array(g.k_zmp)
+                self._inner.k_zmp = a * np.array(g.k_zmp if push is None else push.k_zmp)
             if "k_z_per_s" not in self._explicit:
                 self._inner.k_z = a * np.array(g.k_z_per_s)
             if "actuator_lead_s" not in self._explicit:

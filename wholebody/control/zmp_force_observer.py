@@ -103,6 +103,13 @@ class ZmpForceObserver:
         self.force_n = self.f_z + self._s
         return self.force_n.copy()
 
+    def shift_frame(self, delta_m: np.ndarray) -> None:
+        """The controller's CoM frame moved by ``delta_m`` (x, y) [m] (:meth:`.ZmpInnerLoop.shift_frame`): the
+        CoM targets move by -delta_m in numbers but not physically, so the last recorded one moves with
+        them (else the next increment would read the frame shift as a commanded step of the body)."""
+        if self._ct_prev is not None:
+            self._ct_prev = self._ct_prev - np.asarray(delta_m, dtype=float)[:2]
+
     def record(self, com_target_m: np.ndarray) -> None:
         """The CoM target (x, y) [m] sent for the next sample: its modelled effect on the ZMP."""
         ct = np.asarray(com_target_m, dtype=float)[:2]

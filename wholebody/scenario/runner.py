@@ -310,7 +310,7 @@ class TalosRun:
             trunk_rotation_init_in_world=model.frame_pose(m0.q_pin, model.trunk_frame)[:3, :3],
             foot_corners_in_sole_m={s: f.corners_in_sole_m.copy() for s, f in model.feet.items()},
             gait=scenario.gait.model_dump(exclude_none=True), seed=scenario.seed,
-            actuator_lag_s=backend.actuator_lag_s,
+            actuator_lag_s=backend.actuator_lag_s, standing_push_settings=backend.standing_push_settings,
         )
         self.controller_options = {**(scenario.controller_options or {}), **(controller_options or {})}
         from ..sensing import SensingPipeline, believed_context
