@@ -1,7 +1,9 @@
-"""Build of the optional compiled hot path (issue 11, speed): ``wholebody/sim/_mujoco_readout.pyx``.
+"""Build of the optional compiled hot path (issue 11, speed): ``wholebody/sim/_mujoco_readout.pyx``
+(the MuJoCo readout's contact sums and ankle wrench) and ``wholebody/body/_joint_limits.pyx`` (the
+IK's joint-limit tests).
 
 Everything else is in pyproject.toml. The extension is optional: where it cannot be built (no C
-compiler), the install goes on and the MuJoCo backend runs its Python code (the same numbers).
+compiler), the install goes on and the MuJoCo backend and the IK run their Python code (the same numbers).
 ``-ffp-contract=off``: no fused multiply-add, so the compiled sums round like Python's floats.
 In a source tree used without installing (``WHOLEBODY_SRC``): ``python setup.py build_ext --inplace``.
 """
@@ -16,8 +18,9 @@ except ImportError:  # pragma: no cover - Cython is a build requirement (pyproje
 extensions = []
 if cythonize is not None:
     extensions = cythonize(
-        [Extension("wholebody.sim._mujoco_readout", ["wholebody/sim/_mujoco_readout.pyx"],
-                   extra_compile_args=["-O2", "-ffp-contract=off"], optional=True)],
+        [Extension(name, [path], extra_compile_args=["-O2", "-ffp-contract=off"], optional=True)
+         for name, path in (("wholebody.sim._mujoco_readout", "wholebody/sim/_mujoco_readout.pyx"),
+                            ("wholebody.body._joint_limits", "wholebody/body/_joint_limits.pyx"))],
         compiler_directives={"language_level": "3"},
     )
 

@@ -529,3 +529,128 @@ def test_a_stale_compiled_readout_is_not_used(monkeypatch):
     monkeypatch.setitem(sys.modules, "wholebody.sim._mujoco_readout", types.SimpleNamespace(
         KERNEL_VERSION=mujoco_backend.KERNEL_VERSION, foot_contact_sums=None))
     assert mujoco_backend._compiled_readout() is not None
+
+
+def _ik_pair(model, q0):
+    """A WholeBodyIK and a reference one whose every step is PlaCo's solve(True) with the joint
+    limits in the QP (the code before the check-then-resolve path)."""
+    from wholebody.body.ik import WholeBodyIK
+
+    ik, ref = WholeBodyIK(model, q0), WholeBodyIK(model, q0)
+
+    def step_with_limits():
+        ref.solver.enable_joint_limits(True)
+        ref.solver.solve(True)
+    ref._solve_step = step_with_limits
+    return ik, ref
+
+
+def _grippers_inside(model, q0, rad):
+    """q0 with both grippers ``rad`` inside their upper limit (0 rad, where they rest)."""
+    q = np.array(q0)
+    for side in ("left", "right"):
+        q[model.q_index[f"gripper_{side}_joint"]] = -rad
+    return q
+
+
+@pytest.mark.parametrize("tests", ["as built", "numpy"])
+def test_ik_without_active_limits_equals_the_solve_with_limits(tests, monkeypatch):
+    from wholebody.body import ik as ik_module
+    from wholebody.body.model import load_robot_model
+
+    if tests == "numpy":
+        monkeypatch.setattr(ik_module, "_limit_tests", lambda: (ik_module._joints_clear_numpy, ik_module._step_clear_numpy))
+
+    model = load_robot_model()
+    q0 = _grippers_inside(model, model.half_sitting, 0.01)
+    ik, ref = _ik_pair(model, q0)
+    soles = {s: model.sole_pose(q0, s) for s in ("left", "right")}
+    com0 = model.com(q0)
+    for k in range(60):  # a CoM target swinging 3 cm sideways and 1 cm down
+        target = com0 + np.array([0.01 * math.sin(0.1 * k), 0.03 * math.sin(0.2 * k), -0.01 * k / 60])
+        for x in (ik, ref):
+            x.set_targets(com_in_world_m=target, left_sole_in_world=soles["left"],
+                          right_sole_in_world=soles["right"], trunk_rotation_in_world=np.eye(3))
+        assert np.array_equal(ik.solve(1), ref.solve(1))
+    assert ik.limit_solves == 0  # every step took the path without the limits
+
+
+@pytest.mark.parametrize("tests", ["as built", "numpy"])
+def test_ik_with_a_violated_limit_solves_again_with_the_limits(tests, monkeypatch):
+    from wholebody.body import ik as ik_module
+    from wholebody.body.model import load_robot_model
+
+    if tests == "numpy":
+        monkeypatch.setattr(ik_module, "_limit_tests", lambda: (ik_module._joints_clear_numpy, ik_module._step_clear_numpy))
+
+    model = load_robot_model()
+    q0 = _grippers_inside(model, model.half_sitting, 1e-3)
+    ik, ref = _ik_pair(model, q0)
+    # a posture target beyond the gripper's upper limit: the limit cuts the step
+    name = "gripper_left_joint"
+    j = ik.robot.get_joint_offset(name)
+    upper = float(ik.robot.model.upperPositionLimit[j])
+    for x in (ik, ref):
+        x.posture_task.set_joints({**model.joints_to_dict(q0), name: upper + 0.5})
+        x.posture_task.configure("posture", "soft", 1.0)
+    for _ in range(20):
+        q, q_ref = ik.solve(1), ref.solve(1)
+        assert np.array_equal(q, q_ref)
+        assert q[j] <= upper + 1e-12  # the active constraint holds to rounding
+    # the first step, from inside, went without the limits, violated and was solved again; the
+    # gripper then sat at its limit, and the next steps were solved with the limits at once
+    assert (ik.limit_resolves, ik.limit_solves) == (1, 20)
+    # and the same posture target without the limit does cross it (the test can fail)
+    ik.solver.solve(True)
+    assert float(ik.robot.state.q[j]) > upper
+
+
+def test_half_sitting_equals_the_solve_with_limits(monkeypatch):
+    from wholebody.body import ik as ik_module
+    from wholebody.body.model import load_robot_model
+
+    model = load_robot_model()
+    q = ik_module.half_sitting_configuration(model)
+
+    def step_with_limits(self):
+        self.solver.enable_joint_limits(True)
+        try:
+            self.solver.solve(True)
+        finally:
+            self.solver.enable_joint_limits(False)
+    monkeypatch.setattr(ik_module.WholeBodyIK, "_solve_step", step_with_limits)
+    assert np.array_equal(q, ik_module.half_sitting_configuration(model))
+
+
+def test_compiled_joint_limit_tests_equal_the_numpy_ones():
+    """wholebody/body/_joint_limits.pyx answers as the numpy tests of wholebody.body.ik, on random
+    configurations and steps near, at and across the limits, with NaN."""
+    from wholebody.body import ik as ik_module
+
+    compiled = ik_module._limit_tests()
+    if compiled[0] is ik_module._joints_clear_numpy:
+        pytest.skip("the compiled joint-limit tests are not built (pip install -e . or python setup.py build_ext --inplace)")
+    joints_clear, step_clear = compiled
+    rng = np.random.default_rng(3)
+    n = 32
+    lower, upper = -rng.uniform(0.5, 2.0, n), rng.uniform(0.5, 2.0, n)
+    upper[5] = 0.0  # a gripper-like limit at 0
+    answers = set()
+    for trial in range(2000):
+        q = rng.normal(size=n + 7)
+        q[7:] = rng.uniform(lower - 0.01, upper + 0.01)
+        if trial % 3 == 0:  # joints exactly at, or within rounding of, a limit
+            j = rng.integers(n)
+            q[7 + j] = (upper if trial % 2 else lower)[j] + rng.choice([0.0, 1e-13, -1e-13, 1e-11])
+        dq = rng.normal(scale=10.0 ** rng.uniform(-14, -1), size=n + 6)
+        if trial % 50 == 0:
+            dq[6 + rng.integers(n)] = np.nan
+        for margin in (0.0, 1e-12):
+            a = joints_clear(q, upper, lower, margin)
+            assert a == ik_module._joints_clear_numpy(q, upper, lower, margin)
+            b = step_clear(q, dq, upper, lower, margin)
+            assert b == ik_module._step_clear_numpy(q, dq, upper, lower, margin)
+            answers.add((a, b))
+    assert answers == {(True, True), (True, False), (False, True), (False, False)}
+    with pytest.raises(ValueError):
+        joints_clear(np.zeros(n + 6), upper, lower, 0.0)

@@ -1,10 +1,20 @@
 """Whole-body inverse kinematics with PlaCo's KinematicsSolver.
 
 Targets: whole-body CoM position (soft, weight 100), both sole poses (hard constraints), trunk orientation (soft, 1)
-and a weak posture regularisation towards the reference posture. Each :meth:`WholeBodyIK.solve`
-call runs ``update_kinematics()`` then ``solve(True)`` (one QP step of differential IK,
-applied to PlaCo's state); call it once per control step at 1 kHz for slowly varying
-targets, or with ``iterations > 1`` to converge on a static target (the half-sitting posture).
+and a weak posture regularisation towards the reference posture; the joint position limits as
+inequalities. Each :meth:`WholeBodyIK.solve` call runs ``update_kinematics()`` then
+``solve(True)`` (one QP step of differential IK, applied to PlaCo's state); call it once per
+control step at 1 kHz for slowly varying targets, or with ``iterations > 1`` to converge on a
+static target (the half-sitting posture).
+
+The joint limits are not built into every QP (issue 11, speed; docs/engines.md): a step that
+starts with every joint more than :data:`LIMIT_MARGIN_RAD` inside its limits is first solved
+without them, and kept when its joint step keeps every limit inequality as PlaCo writes it
+(``upper - q - dq``, ``dq + (q - lower)``) at least that far from zero. Then no inequality is
+violated, so PlaCo's dual active-set solver (eiquadprog) stops at the same equality-constrained
+solution without adding any: the step is bit-identical to the one with the limits. Otherwise (or
+on a ``QPError``) the state is restored and the step solved again with the limits, and a step that
+starts with a joint at a limit is solved with them at once: exactly as before.
 
 PlaCo orders joints like pinocchio here, but configurations are still exchanged with
 :class:`~wholebody.body.model.RobotModel` by joint NAME (:attr:`WholeBodyIK._placo_q_index`).
@@ -22,6 +32,42 @@ from .assets import placo_urdf_path
 
 if TYPE_CHECKING:
     from .model import RobotModel
+
+
+LIMIT_MARGIN_RAD = 1e-12
+"""A step is solved with the joint limits in the QP when a joint starts this close to a limit
+(the grippers rest at their upper limit, 0 rad, and the CoM task presses them on it in long
+stretches, docs/engines.md), or when the step solved without them ends this close: then every
+inequality is strictly inactive (a margin far above any rounding of PlaCo's ``b``)."""
+
+KERNEL_VERSION = 1
+"""The version of :mod:`wholebody.body._joint_limits` this code was written for."""
+
+
+def _joints_clear_numpy(q: np.ndarray, upper: np.ndarray, lower: np.ndarray, margin: float) -> bool:
+    """Every joint of ``q`` (``q[7:]``) more than ``margin`` inside its limits (False on NaN)."""
+    qj = q[7:]
+    return bool(((upper - qj) > margin).all() and ((qj - lower) > margin).all())
+
+
+def _step_clear_numpy(q: np.ndarray, dq: np.ndarray, upper: np.ndarray, lower: np.ndarray, margin: float) -> bool:
+    """The joint step ``dq[6:]`` from ``q[7:]`` keeps PlaCo's limit inequalities
+    (``upper - q - dq``, ``dq + (q - lower)``) at least ``margin`` from active (False on NaN)."""
+    qj, d = q[7:], dq[6:]
+    return bool((((upper - qj) - d) >= margin).all() and ((d + (qj - lower)) >= margin).all())
+
+
+def _limit_tests() -> tuple[Any, Any]:
+    """The compiled limit tests (setup.py builds them) or, missing or stale, the numpy ones."""
+    import importlib
+
+    try:
+        compiled = importlib.import_module(f"{__package__}._joint_limits")
+    except ImportError:
+        compiled = None
+    if compiled is not None and getattr(compiled, "KERNEL_VERSION", None) == KERNEL_VERSION:
+        return compiled.joints_clear, compiled.step_clear
+    return _joints_clear_numpy, _step_clear_numpy
 
 
 def _placo() -> Any:
@@ -83,8 +129,16 @@ class WholeBodyIK:
         self._kinematics_current = False
         self.solver = placo.KinematicsSolver(self.robot)
         self.solver.mask_fbase(False)
-        self.solver.enable_joint_limits(True)
+        # the limits are checked after an unconstrained solve, and solved with only when violated
+        self.solver.enable_joint_limits(False)
         self.solver.enable_velocity_limits(False)
+        self._q_upper = np.array(self.robot.model.upperPositionLimit, dtype=float)[7:].copy()
+        self._q_lower = np.array(self.robot.model.lowerPositionLimit, dtype=float)[7:].copy()
+        self._joints_clear, self._step_clear = _limit_tests()
+        self.limit_solves = 0
+        """Steps solved with the joint limits in the QP (a joint at a limit, or a resolve)."""
+        self.limit_resolves = 0
+        """Of those, steps solved first without the limits, which one then violated."""
         q0 = model.q_reference if q_init is None else np.asarray(q_init, dtype=float)
         self.set_configuration(q0)
         eye = np.eye(4)
@@ -99,6 +153,32 @@ class WholeBodyIK:
         self.posture_task = self.solver.add_joints_task()
         self.posture_task.set_joints(model.joints_to_dict(q0))  # regularise toward the initial posture
         self.posture_task.configure("posture", "soft", posture_weight)
+
+    def _solve_step(self) -> None:
+        """One ``solve(True)`` with the joint limits, bit for bit; the limits enter the QP only
+        when a joint starts within :data:`LIMIT_MARGIN_RAD` of one or the step without them comes
+        that close (module docstring). PlaCo's kinematics stay those of the state before the step
+        (``solve`` does not update them), as the second solve needs."""
+        robot, solver = self.robot, self.solver
+        q_before = np.array(robot.state.q, dtype=float)
+        if self._joints_clear(q_before, self._q_upper, self._q_lower, LIMIT_MARGIN_RAD):
+            try:
+                dq = solver.solve(True)
+            except RuntimeError as exc:
+                if "QPError" not in str(exc):
+                    raise
+            else:
+                if self._step_clear(q_before, np.asarray(dq, dtype=float), self._q_upper, self._q_lower,
+                                    LIMIT_MARGIN_RAD):
+                    return
+                self.limit_resolves += 1
+            robot.state.q = q_before
+        self.limit_solves += 1
+        solver.enable_joint_limits(True)
+        try:
+            solver.solve(True)
+        finally:
+            solver.enable_joint_limits(False)
 
     def set_configuration(self, q_pin: np.ndarray) -> None:
         """Set PlaCo's state from a pinocchio configuration (mapped by joint name)."""
@@ -142,7 +222,7 @@ class WholeBodyIK:
                 self.robot.update_kinematics()
             self._kinematics_current = False
             try:
-                self.solver.solve(True)
+                self._solve_step()
             except RuntimeError as exc:  # unreachable targets (e.g. a CoM target far outside
                 if "QPError" not in str(exc):  # the feet under hard joint limits): keep the
                     raise                      # last configuration; a fall is a result, not a crash
