@@ -566,6 +566,85 @@ def rigid_prediction_table(engines: list[str], force_n: float) -> None:
 
 
 
+COMPARE_PUSHES = {0: (2500, 50.0), 1: (1000, 60.0)}
+"""The compare scenario's 0.1 s rectangles: axis -> (first pushed sample at 1 ms, force [N])."""
+
+
+def com_split(model, q_m: np.ndarray, k_ref: int, k: int) -> dict:
+    """The CoM's displacement between samples ``k_ref`` and ``k`` of the configurations ``q_m``
+    split per foot into what the foot's own motion on the floor carries (the body frozen in the
+    foot's frame: T_f(k) c_f(k_ref) - c(k_ref), the contact's share) and the rest (the CoM moving
+    in the foot's frame: c(k) - T_f(k) c_f(k_ref), the joints' share), averaged over both feet (m, (3,) each)."""
+    c0, c1 = model.com(q_m[k_ref]), model.com(q_m[k])
+    contact, joints = np.zeros(3), np.zeros(3)
+    for side in ("left", "right"):
+        t0, t1 = model.sole_pose(q_m[k_ref], side), model.sole_pose(q_m[k], side)
+        c_in_foot = t0[:3, :3].T @ (c0 - t0[:3, 3])
+        carried = t1[:3, :3] @ c_in_foot + t1[:3, 3]
+        contact += 0.5 * (carried - c0)
+        joints += 0.5 * (c1 - carried)
+    return {"total": c1 - c0, "contact": contact, "joints": joints}
+
+
+def rigid_com_run(engine: str, force_n: float, sim_overrides: dict | None = None) -> dict:
+    """The rigid posture's CoM error in the compare scenario (c~ inf of the comparison table,
+    max abs(CoM measured - reference)) per axis, its time, the same predicted from a ``force_n``
+    step response of the measured CoM (the error before the push plus force x (s(t) - s(t - 0.1 s))),
+    and the run's displacement at the peak split into the feet's motion and the joints' (:func:`com_split`)."""
+    from dataclasses import replace
+
+    from wholebody.body.model import load_robot_model
+    from wholebody.scenario.loader import load_scenario
+    from wholebody.scenario.runner import run_scenario
+    from wholebody.scenario.schema import scenario_to_dict, validate_scenario, with_engine
+    from wholebody.sim.engines import default_settings
+
+    settings = replace(default_settings(engine, 0.001), **sim_overrides) if sim_overrides else None
+    data = scenario_to_dict(load_scenario(LIBRARY / "compare_controllers.yaml"))
+    data["controller"] = "rigid"
+    ts = run_scenario(with_engine(validate_scenario(data), engine), sim_settings=settings).timeseries
+    err = ts["com_meas_m"][:, :2] - ts["com_ref_m"][:, :2]
+    model = load_robot_model("talos")
+    out = {}
+    for axis, (k0, amp) in COMPARE_PUSHES.items():
+        base = force_step_run(engine, axis, 0.0, 1.0, 1.5, sim_overrides=sim_overrides, controller="rigid")
+        push = force_step_run(engine, axis, force_n, 1.0, 1.5, sim_overrides=sim_overrides, controller="rigid")
+        step = (push["com_meas_m"][1000:, axis] - base["com_meas_m"][1000:, axis]) / force_n
+        pred = err[k0 - 1, axis] + predict_rectangle(step, amp, 100, 400)
+        win = err[k0:k0 + 400, axis]
+        kr, kp = int(np.argmax(np.abs(win))), int(np.argmax(np.abs(pred)))
+        split = com_split(model, ts["q_pin"], k0 - 1, k0 + kr)
+        k_all = int(np.argmax(np.abs(err[:, axis])))
+        out[axis] = {"inf_mm": 1e3 * float(abs(err[k_all, axis])), "inf_time_s": float(ts["time_s"][k_all]),
+                     "run_peak_mm": 1e3 * float(win[kr]), "run_peak_ms": kr + 1,
+                     "pred_peak_mm": 1e3 * float(pred[kp]), "pred_peak_ms": kp + 1,
+                     "step_um_per_n": [1e6 * float(step[k]) for k in (9, 49, 99, 299)],
+                     "contact_mm": 1e3 * float(split["contact"][axis]), "joints_mm": 1e3 * float(split["joints"][axis])}
+    return out
+
+
+STIFF_CONTACT = {"contact_solref": (0.003, 1.0), "contact_solimp": (0.95, 0.99, 0.001, 0.5, 2.0)}
+STIFF_VARIANTS = {"solref 0.003, solimp 0.95-0.99": STIFF_CONTACT, "kv 2000": {"servo_damping_nms": 2000.0},
+                  "kv 2000, solref 0.003, solimp 0.95-0.99": {**STIFF_CONTACT, "servo_damping_nms": 2000.0}}
+"""MuJoCo with its contact stiffened, its servos stiffened (kp = kv / 10 ms: 2e5), and both."""
+
+
+def rigid_com_table(engines: list[str], force_n: float, variants: dict) -> None:
+    print(f"| engine | settings | axis | c~ inf [mm] (at [s]) | {force_n:g} N step: CoM at +10 / +50 / +100 / +300 ms [um/N] | "
+          "predicted peak [mm] (at [ms] after the onset) | run: peak [mm] (at [ms]) | run's peak split: feet on the floor / joints [mm] |")
+    print("|---|---|---|---|---|---|---|---|")
+    runs = [(e, "default", None) for e in engines] + [("mujoco", n, ov) for n, ov in variants.items()]
+    for engine, vname, ov in runs:
+        r = rigid_com_run(engine, force_n, ov)
+        for axis in (0, 1):
+            a = r[axis]
+            pts = " / ".join(f"{v:.2f}" for v in a["step_um_per_n"])
+            print(f"| {engine} | {vname} | {'xy'[axis]} | {a['inf_mm']:.3f} ({a['inf_time_s']:.3f}) | {pts} | "
+                  f"{a['pred_peak_mm']:.3f} ({a['pred_peak_ms']}) | {a['run_peak_mm']:.3f} ({a['run_peak_ms']}) | "
+                  f"{a['contact_mm']:.3f} / {a['joints_mm']:.3f} |", flush=True)
+
+
+
 def command_cycle(u_m: np.ndarray, jump_m: float = JUMP_M) -> float:
     """Fraction of samples where the command reverses by more than ``jump_m`` both into and out of
     the sample (a period-2, i.e. 500 Hz at 1 ms, alternation)."""
@@ -613,29 +692,37 @@ def command_cycle_table(engines: list[str], controller: str, variants: dict) -> 
 
 
 
-def survival_scan_table(engines: list[str], direction_deg: float, forces_n: list[float], no_anchor: bool = False) -> None:
+def survival_scan_table(engines: list[str], direction_deg: float, forces_n: list[float], no_anchor: bool = False,
+                        profile: str = "rectangle") -> None:
     """The bisections' standing rectangle case (robust, 0.1 s at 1.0 s, 3 s run) at each force, per
-    engine (and PyBullet with friction anchors off): fell or not, and the capture steps taken (count,
-    last touchdown)."""
+    engine (and PyBullet with friction anchors off): fell or not (and when), and the capture steps
+    taken (count, last touchdown). ``profile`` "worst_case": the worst-case bisection's case instead
+    (the push (16) of ``forces_n`` read as energy_gamma in gamma(theta), from 0.3 s, 8 s runs)."""
     from wholebody.scenario.runner import run_scenario
     from wholebody.scenario.schema import validate_scenario
 
     runs = [(e, e, None) for e in engines] + ([("pybullet", "pybullet, anchors off", {"friction_anchor": False})] if no_anchor else [])
-    print(f"| force [N] at {direction_deg:g} deg | " + " | ".join(f"{n}: fell (capture steps, last touchdown [s])" for _, n, _ in runs) + " |")
+    head = "energy [gamma]" if profile == "worst_case" else "force [N]"
+    print(f"| {head} at {direction_deg:g} deg | " + " | ".join(f"{n}: fell (capture steps, last touchdown [s])" for _, n, _ in runs) + " |")
     print("|---|" + "---|" * len(runs))
     a = np.radians(direction_deg)
     for f in forces_n:
         cells = []
         for engine, _, sim in runs:
-            data = {"robot": "talos", "controller": "robust", "duration_s": 3.0, "gait": {"type": "stand"}, "engine": engine,
-                    "pushes": [{"start_s": 1.0, "duration_s": 0.1, "profile": "rectangle",
-                                "force_n": [float(f * np.cos(a)), float(f * np.sin(a)), 0.0]}]}
+            if profile == "worst_case":
+                push = {"start_s": 0.3, "profile": "worst_case", "direction_deg": float(direction_deg), "energy_gamma": float(f)}
+            else:
+                push = {"start_s": 1.0, "duration_s": 0.1, "profile": "rectangle",
+                        "force_n": [float(f * np.cos(a)), float(f * np.sin(a)), 0.0]}
+            data = {"robot": "talos", "controller": "robust", "duration_s": 8.0 if profile == "worst_case" else 3.0,
+                    "gait": {"type": "stand"}, "engine": engine, "pushes": [push]}
             if sim:
                 data["sim"] = sim
             s = run_scenario(validate_scenario(data)).summary
             steps = s["capture_steps"]
             last = f"{steps[-1]['touchdown_s']:.3f}" if steps else "-"
-            cells.append(f"{'yes' if s['fell'] else 'no'} ({len(steps)}, {last})")
+            fell = f"yes at {s['fall_time_s']:.2f} s" if s["fell"] and s["fall_time_s"] is not None else ("yes" if s["fell"] else "no")
+            cells.append(f"{fell} ({len(steps)}, {last})")
         print(f"| {f:g} | " + " | ".join(cells) + " |", flush=True)
 
 
@@ -679,6 +766,287 @@ def creep_table(engines: list[str], walk: str) -> None:
         print(f"| {engine} | {cells} | {'-' if slip is None else f'{1e3 * slip:.3f}'} |", flush=True)
 
 
+def loaded_intervals(ts: dict, weight_n: float, planned: dict | None = None, creep_n: float = 200.0) -> list[dict]:
+    """Per loaded interval of each foot (normal force above 5 % of ``weight_n`` without
+    interruption, :mod:`wholebody.sim.contact_metrics`' definition): start / end (s), the slip (the
+    sole's largest horizontal distance from where it was at the start, mm; the summary's
+    ``max_slip_m`` is the largest of these) and its time (ms after the start), the part of it
+    reached while the foot carried less than ``creep_n`` (the displacement at the last sample
+    before the load first exceeds ``creep_n``, mm: the landing's slide) and the creep after it
+    (largest distance from the sole's position there over the samples above ``creep_n``, mm),
+    the largest friction ratio abs(F_t) / F_n (the summary's ``peak_friction_ratio`` is the
+    largest), its time (ms after the start and before the end), the normal force there (N), the
+    largest ratio over the samples above ``creep_n`` and its time (s), and,
+    with ``planned`` (per side the plan's contact flags), the ms from the nearest planned
+    touchdown or lift-off of that foot to the peak ratio (negative: before it)."""
+    t = ts["time_s"]
+    n = len(t)
+    dt = float(t[1] - t[0]) if n > 1 else 1e-3
+    out = []
+    for side in ("left", "right"):
+        f = np.asarray(ts[f"force_{side}_n"], dtype=float)
+        p = np.asarray(ts[f"sole_{side}_m"], dtype=float)[:, :2]
+        loaded = f[:, 2] > 0.05 * weight_n
+        edges = np.flatnonzero(np.diff(np.concatenate([[0], loaded.astype(int), [0]])))
+        events = np.array([], dtype=int)
+        if planned is not None:
+            c = np.asarray(planned[side][:n], dtype=bool)
+            events = np.flatnonzero(c[1:] != c[:-1]) + 1
+        for a, b in zip(edges[::2], edges[1::2]):
+            d = np.hypot(*(p[a:b] - p[a]).T)
+            ratio = np.hypot(f[a:b, 0], f[a:b, 1]) / f[a:b, 2]
+            kd, kr = int(np.argmax(d)), int(np.argmax(ratio))
+            heavy = np.flatnonzero(f[a:b, 2] > creep_n)
+            heavy_ratio = float(ratio[heavy].max()) if heavy.size else float("nan")
+            heavy_ratio_s = float(t[a + heavy[int(np.argmax(ratio[heavy]))]]) if heavy.size else float("nan")
+            if heavy.size:
+                landing = float(d[max(heavy[0] - 1, 0)])
+                creep = float(np.max(np.hypot(*(p[a + heavy] - p[a + heavy[0]]).T)))
+            else:
+                landing, creep = float(d.max()), 0.0
+            row = {"side": side, "start_s": float(t[a]), "end_s": float(t[b - 1]), "slip_mm": 1e3 * float(d[kd]),
+                   "slip_ms": int(round(kd * dt * 1e3)), "landing_mm": 1e3 * landing, "creep_mm": 1e3 * creep,
+                   "ratio": float(ratio[kr]), "ratio_after_start_ms": int(round(kr * dt * 1e3)),
+                   "ratio_before_end_ms": int(round((b - 1 - (a + kr)) * dt * 1e3)), "ratio_force_n": float(f[a + kr, 2]),
+                   "ratio_from_event_ms": None, "heavy_ratio": heavy_ratio, "heavy_ratio_s": heavy_ratio_s}
+            if events.size:
+                e = events[np.argmin(np.abs(events - (a + kr)))]
+                row["ratio_from_event_ms"] = int(round((a + kr - e) * dt * 1e3))
+                row["event"] = "lift-off" if planned[side][e - 1] and not planned[side][e] else "touchdown"
+            out.append(row)
+    return sorted(out, key=lambda r: r["start_s"])
+
+
+def slip_events_table(engines: list[str], scenarios: list[str], variants: dict | None = None) -> None:
+    """Per library scenario and engine, as written (and MuJoCo with ``variants``' settings): the
+    loaded interval holding the summary's slip and the one holding its friction ratio
+    (:func:`loaded_intervals`), beside the summary's figures, and the largest ratio while a foot
+    carries more than 200 N."""
+    from dataclasses import replace
+
+    from wholebody.sim.engines import default_settings
+    from wholebody.scenario.loader import load_scenario
+    from wholebody.scenario.runner import TalosRun
+    from wholebody.scenario.schema import with_engine
+
+    print("| scenario | engine | summary slip [mm] / friction ratio | slip: foot, loaded interval [s], at [ms] after its start | "
+          "slip reached below 200 N (landing) / creep above 200 N [mm] | peak ratio: foot, loaded interval [s], "
+          "at [ms] after its start / before its end | normal force there [N] | from the nearest planned event of that foot [ms] | largest ratio above 200 N (foot, at [s]) |")
+    print("|---|---|---|---|---|---|---|---|---|")
+    runs = [(e, "", None) for e in engines] + [("mujoco", f" ({n})", ov) for n, ov in (variants or {}).items()]
+    for name in scenarios:
+        for engine, vname, ov in runs:
+            settings = replace(default_settings(engine, 0.001), **ov) if ov else None
+            run = TalosRun(with_engine(load_scenario(LIBRARY / f"{WALKS.get(name, name)}.yaml"), engine), sim_settings=settings)
+            weight_n = float(run.params.mass_kg * run.settings.gravity_mps2)
+            result = run.run_to_end()
+            planned = getattr(run.controller, "planned_contact", None)
+            ts, c = result.timeseries, result.summary["contact"]
+            nv = len(ts["time_s"])
+            if result.summary["fell"] and result.summary["fall_time_s"] is not None:
+                nv = int(np.searchsorted(ts["time_s"], result.summary["fall_time_s"], side="right"))
+            rows = loaded_intervals({k: v[:nv] for k, v in ts.items()}, weight_n, planned)
+            rs = max(rows, key=lambda r: r["slip_mm"])
+            rr = max(rows, key=lambda r: r["ratio"])
+            ev = "-" if rr["ratio_from_event_ms"] is None else f"{rr['ratio_from_event_ms']:+d} ({rr['event']})"
+            rh = max((r for r in rows if np.isfinite(r["heavy_ratio"])), key=lambda r: r["heavy_ratio"])
+            print(f"| {name} | {engine}{vname} | {1e3 * c['max_slip_m']:.3f} / {c['peak_friction_ratio']:.3f} | "
+                  f"{rs['side']}, {rs['start_s']:.3f}-{rs['end_s']:.3f}, {rs['slip_mm']:.3f} at {rs['slip_ms']} | "
+                  f"{rs['landing_mm']:.3f} / {rs['creep_mm']:.3f} | {rr['side']}, {rr['start_s']:.3f}-{rr['end_s']:.3f}, "
+                  f"{rr['ratio']:.3f} at {rr['ratio_after_start_ms']} / {rr['ratio_before_end_ms']} | {rr['ratio_force_n']:.0f} | {ev} | "
+                  f"{rh['heavy_ratio']:.3f} ({rh['side']}, {rh['heavy_ratio_s']:.3f}) |", flush=True)
+
+
+
+def heavy_stretches(ts: dict, creep_n: float = 200.0, skip_s: float = 0.02, min_s: float = 0.1):
+    """(side, first, end) sample ranges where a foot carries more than ``creep_n`` without
+    interruption for at least ``min_s``, their first ``skip_s`` (the landing's slide) left out."""
+    t = ts["time_s"]
+    dt = float(t[1] - t[0])
+    for side in ("left", "right"):
+        heavy = np.asarray(ts[f"force_{side}_n"], dtype=float)[:, 2] > creep_n
+        e = np.flatnonzero(np.diff(np.concatenate([[0], heavy.astype(int), [0]])))
+        for a, b in zip(e[::2], e[1::2]):
+            if (b - a) * dt >= min_s:
+                yield side, a + int(round(skip_s / dt)), b
+
+
+def creep_law_fit(ts: dict, creep_n: float = 200.0, settle_s: float = 0.3) -> float:
+    """The viscous creep law v_sole = c F_t (sole velocity [m/s] against the floor's horizontal
+    force on that foot [N], both axes, one scalar c [m/s/N]) fitted by least squares over the
+    samples of :func:`heavy_stretches` after ``settle_s``."""
+    t = ts["time_s"]
+    dt = float(t[1] - t[0])
+    vs, fs = [], []
+    for side, a, b in heavy_stretches(ts, creep_n):
+        a = max(a, int(round(settle_s / dt)) + 1)
+        if b - a < 2:
+            continue
+        p = np.asarray(ts[f"sole_{side}_m"], dtype=float)[a - 1:b, :2]
+        vs.append(np.diff(p, axis=0) / dt)
+        fs.append(np.asarray(ts[f"force_{side}_n"], dtype=float)[a:b, :2])
+    v, f = np.vstack(vs), np.vstack(fs)
+    return float(np.sum(v * f) / np.sum(f * f))
+
+
+def creep_law_predict(ts: dict, c_m_per_s_n: float, creep_n: float = 200.0) -> list[dict]:
+    """Per stretch of :func:`heavy_stretches`: the sole's measured largest horizontal distance
+    from its first sample and the same for the displacement the law integrates (sum of c F_t dt),
+    and both end displacements (mm)."""
+    t = ts["time_s"]
+    dt = float(t[1] - t[0])
+    out = []
+    for side, a, b in heavy_stretches(ts, creep_n):
+        p = np.asarray(ts[f"sole_{side}_m"], dtype=float)[a:b, :2]
+        meas = p - p[0]
+        pred = np.concatenate([[np.zeros(2)], np.cumsum(c_m_per_s_n * np.asarray(ts[f"force_{side}_n"], dtype=float)[a + 1:b, :2] * dt, axis=0)])
+        out.append({"side": side, "start_s": float(t[a]), "end_s": float(t[b - 1]),
+                    "measured_mm": 1e3 * float(np.hypot(*meas.T).max()), "predicted_mm": 1e3 * float(np.hypot(*pred.T).max()),
+                    "measured_end_mm": 1e3 * meas[-1], "predicted_end_mm": 1e3 * pred[-1]})
+    return out
+
+
+def creep_law_table(engines: list[str], targets: list[str], fit_on: str = "0 ms") -> None:
+    """The creep law fitted on ``fit_on``'s stances per engine, then each target scenario's stances
+    predicted by it beside the measured sole motion."""
+    from wholebody.scenario.loader import load_scenario
+    from wholebody.scenario.runner import run_scenario
+    from wholebody.scenario.schema import with_engine
+
+    print(f"| engine | c fitted on {fit_on} [mm/s per N] | scenario | stance above 200 N (foot, [s]; first 20 ms left out) | "
+          "sole motion: measured / law [mm] | end displacement x, y: measured / law [mm] |")
+    print("|---|---|---|---|---|---|")
+    for engine in engines:
+        run = lambda name: run_scenario(with_engine(load_scenario(LIBRARY / f"{WALKS.get(name, name)}.yaml"), engine)).timeseries  # noqa: E731
+        c = creep_law_fit(run(fit_on))
+        for name in targets:
+            for r in creep_law_predict(run(name), c):
+                me, pe = r["measured_end_mm"], r["predicted_end_mm"]
+                print(f"| {engine} | {1e3 * c:.4f} | {name} | {r['side']}, {r['start_s']:.3f}-{r['end_s']:.3f} | "
+                      f"{r['measured_mm']:.3f} / {r['predicted_mm']:.3f} | ({me[0]:.3f}, {me[1]:.3f}) / ({pe[0]:.3f}, {pe[1]:.3f}) |", flush=True)
+
+
+
+def rms_by_load(err_m: np.ndarray, load_n: np.ndarray, mask: np.ndarray, threshold_n: float = 200.0) -> dict:
+    """The RMS of ``err_m`` over the samples of ``mask`` split by ``load_n`` below / at or above
+    ``threshold_n``: (sample count, RMS [m]) each, NaN RMS for an empty part."""
+    e, f, m = np.asarray(err_m, dtype=float), np.asarray(load_n, dtype=float), np.asarray(mask, dtype=bool)
+    out = {}
+    for name, part in (("below", m & (f < threshold_n)), ("above", m & (f >= threshold_n))):
+        out[name] = (int(part.sum()), float(np.sqrt(np.mean(e[part] ** 2))) if part.any() else float("nan"))
+    return out
+
+
+def unload_split_table(engines: list[str], scenario: str, times_s: list[float]) -> None:
+    """A standing scenario with a y push (the 2.5 gamma_y worst case), per engine: the x
+    commanded-vs-measured RMS during the push split by the unloading (right) foot's load
+    (:func:`rms_by_load`), when that foot first carries less than 5 % of the weight, the x peak error
+    (raw, at a CoP jump or not, and of the running median), and at ``times_s`` the total measured
+    ZMP y with each foot's load and CoP y in its sole (the split of the load between the feet)."""
+    from wholebody.scenario.loader import load_scenario
+    from wholebody.scenario.runner import TalosRun
+    from wholebody.scenario.schema import with_engine
+
+    print("| engine | cmd-vs-meas RMS x during the push [mm] | right foot < 200 N: samples, RMS x [mm] | >= 200 N: samples, RMS x [mm] | "
+          "right foot below 5 % of the weight from [s] | peak x / sigma_x (at [s], at a jump) | running median: peak x / sigma_x | "
+          "at t [s]: ZMP y [mm]; right foot load [N]; CoP y in the sole left / right [mm] |")
+    print("|---|---|---|---|---|---|---|---|")
+    for engine in engines:
+        run = TalosRun(with_engine(load_scenario(LIBRARY / f"{scenario}.yaml"), engine))
+        weight_n = float(run.params.mass_kg * run.settings.gravity_mps2)
+        result = run.run_to_end()
+        ts, summ = result.timeseries, result.summary
+        t = ts["time_s"]
+        pushed = np.any(ts["push_force_n"] != 0.0, axis=1)
+        d = ts["zmp_contacts_m"][:, 0] - ts["zmp_cmd_m"][:, 0]
+        fr = ts["force_right_n"][:, 2]
+        split = rms_by_load(d, fr, pushed & np.isfinite(d))
+        low = np.flatnonzero(fr < 0.05 * weight_n)
+        ex = ts["zmp_contacts_m"][:, 0] - ts["zmp_ref_m"][:, 0]
+        sig = summ["zmp"]["x"]["sigma_m"]
+        k = int(np.nanargmax(np.abs(ex)))
+        jumps = np.union1d(one_sample_jumps(ts["zmp_contacts_m"][:, 0]), one_sample_jumps(ts["zmp_contacts_m"][:, 1]))
+        med = running_median(ex)
+        cells = []
+        for tt in times_s:
+            j = int(np.searchsorted(t, tt))
+            cells.append(f"{t[j]:.1f}: {1e3 * ts['zmp_contacts_m'][j, 1]:.1f}; {fr[j]:.0f}; "
+                         f"{1e3 * (ts['cop_left_m'][j, 1] - ts['sole_left_m'][j, 1]):.1f} / {1e3 * (ts['cop_right_m'][j, 1] - ts['sole_right_m'][j, 1]):.1f}")
+        rms = 1e3 * float(np.sqrt(np.mean(d[pushed & np.isfinite(d)] ** 2)))
+        print(f"| {engine} | {rms:.3f} | {split['below'][0]}, {1e3 * split['below'][1]:.3f} | {split['above'][0]}, {1e3 * split['above'][1]:.3f} | "
+              f"{t[low[0]] if low.size else float('nan'):.3f} | {abs(ex[k]) / sig:.3f} ({t[k]:.3f}, {'yes' if np.any(np.abs(jumps - k) <= 3) else 'no'}) | "
+              f"{float(np.nanmax(np.abs(med))) / sig:.3f} | {'; '.join(cells)} |", flush=True)
+
+
+
+def law_terms(gain: tuple[float, float], com_m: np.ndarray, com_vel_mps: np.ndarray, com_ref_m: np.ndarray,
+              com_ref_vel_mps: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """The feedback of (6) on one axis, u - mu = K (x_hat - phi), split into its position term
+    k_p (c - c_ref) and its velocity term k_v (cd - cd_ref) (m, per sample)."""
+    kp, kv = float(gain[0]), float(gain[1])
+    return (kp * (np.asarray(com_m, dtype=float) - np.asarray(com_ref_m, dtype=float)),
+            kv * (np.asarray(com_vel_mps, dtype=float) - np.asarray(com_ref_vel_mps, dtype=float)))
+
+
+def walk_margin_table(engines: list[str], scenario: str = WALK, compare_at_s: tuple[float, ...] = (3.92, 3.94, 3.96)) -> None:
+    """The walk's min support margin per engine: the first lift-off after the push (the measured
+    contact flag turning off), the commanded ZMP's margin at the next sample and its smallest value
+    in the 0.1 s after, the measured min margin (time, ms after that lift-off, measured - commanded
+    ZMP y there), that foot's planned lift-off with the normal force left at it and when the force
+    falls below 5 % of the weight, and at ``compare_at_s`` (equal times on both engines) the CoM y error, its velocity
+    error and u - mu in y split into the law's position and velocity terms (:func:`law_terms`)."""
+    from wholebody.gait.support_region import signed_margin
+    from wholebody.scenario.loader import load_scenario
+    from wholebody.scenario.runner import TalosRun
+    from wholebody.scenario.schema import with_engine
+
+    print("| engine | lift-off after the push [s] (foot) | commanded margin at the first sample without that contact / its min in the 0.1 s after [mm] | "
+          "min margin [mm] (at [s], ms after the lift-off) | commanded margin there / measured - commanded y there [mm] | "
+          "at t [s]: CoM y error [mm], velocity error [mm/s]; u - mu y = position + velocity term [mm] | "
+          "that foot: planned lift-off [s], its normal force there [N], below 5 % of the weight from [s] |")
+    print("|---|---|---|---|---|---|---|")
+    for engine in engines:
+        run = TalosRun(with_engine(load_scenario(LIBRARY / f"{WALKS.get(scenario, scenario)}.yaml"), engine))
+        ts = run.run_to_end().timeseries
+        ref, gain = run.controller._reference, run.controller.law.K_y
+        t = ts["time_s"]
+        n = len(t)
+        pushed = np.flatnonzero(np.any(ts["push_force_n"] != 0.0, axis=1))
+        offs = []
+        for side in ("left", "right"):
+            c = np.asarray(ts[f"contact_{side}"], dtype=bool)
+            offs += [(int(k), side) for k in np.flatnonzero(c[:-1] & ~c[1:]) + 1 if k > pushed[0]]
+        k_off, side = min(offs)
+
+        def cmd_margin(k: int) -> float:
+            poly = ts["support_polygon_m"][k]
+            poly = poly[np.isfinite(poly[:, 0])]
+            u = ts["zmp_cmd_m"][k]
+            return float(signed_margin((float(u[0]), float(u[1])), poly))
+
+        window = range(k_off, min(k_off + 100, n))
+        cmin = min(cmd_margin(k) for k in window)
+        km = int(np.nanargmin(ts["support_margin_m"]))
+        pos, vel = law_terms(gain, ts["com_meas_m"][:, 1], ts["com_vel_meas_mps"][:, 1], ref.com_m[:n, 1], ref.com_vel_mps[:n, 1])
+        cells = []
+        for tt in compare_at_s:
+            k = int(np.searchsorted(t, tt))
+            cells.append(f"{t[k]:.2f}: {1e3 * (ts['com_meas_m'][k, 1] - ref.com_m[k, 1]):.1f}, "
+                         f"{1e3 * (ts['com_vel_meas_mps'][k, 1] - ref.com_vel_mps[k, 1]):.1f}; "
+                         f"{1e3 * (ts['zmp_cmd_m'][k, 1] - ref.zmp_m[k, 1]):.1f} = {1e3 * pos[k]:.1f} + {1e3 * vel[k]:.1f}")
+        weight_n = float(run.params.mass_kg * run.settings.gravity_mps2)
+        plan = np.asarray(run.controller.planned_contact[side][:n], dtype=bool)
+        planned_offs = np.flatnonzero(plan[:-1] & ~plan[1:]) + 1
+        j = int(planned_offs[planned_offs <= k_off][-1])
+        fz = ts[f"force_{side}_n"][:, 2]
+        k5 = j + int(np.flatnonzero(fz[j:] < 0.05 * weight_n)[0])
+        print(f"| {engine} | {t[k_off]:.3f} ({side}) | {1e3 * cmd_margin(k_off):.1f} / {1e3 * cmin:.1f} | "
+              f"{1e3 * ts['support_margin_m'][km]:.1f} ({t[km]:.3f}, {int(round(1e3 * (t[km] - t[k_off])))}) | "
+              f"{1e3 * cmd_margin(km):.1f} / {1e3 * (ts['zmp_contacts_m'][km, 1] - ts['zmp_cmd_m'][km, 1]):.1f} | {'; '.join(cells)} | "
+              f"{t[j]:.3f}, {fz[j - 1]:.0f}, {t[k5]:.3f} |", flush=True)
+
+
+
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--engines", default="pybullet,mujoco")
@@ -695,9 +1063,20 @@ def main() -> None:
                     help="comma-separated profile:direction_deg:magnitude (rectangle: N, worst_case: gamma), e.g. rectangle:90:260")
     ap.add_argument("--rigid-prediction", type=float, metavar="N",
                     help="the rigid posture's x push of the compare scenario predicted from an N-newton step")
+    ap.add_argument("--rigid-com", type=float, metavar="N",
+                    help="the rigid posture's CoM error (c~ inf) in the compare scenario predicted from an N-newton step, split feet / joints")
     ap.add_argument("--command-cycle", metavar="CONTROLLER", help="the compare scenario: 500 Hz alternation of u, clamp")
-    ap.add_argument("--survival-scan", metavar="DIR:F1,F2,...", help="rectangles at these forces along DIR deg: fell?")
+    ap.add_argument("--survival-scan", metavar="DIR:F1,F2,...", help="rectangles at these forces along DIR deg: fell? (worst_case:DIR:E1,...: the worst case at these gamma)")
     ap.add_argument("--creep", metavar="WALK", help="per stance of WALK (a key of WALKS or a scenario): sole creep, friction ratio")
+    ap.add_argument("--slip-events", metavar="SCENARIOS",
+                    help="comma-separated scenarios (keys of WALKS or library names): where the summary's slip and friction ratio occur")
+    ap.add_argument("--creep-law", metavar="SCENARIOS",
+                    help="the viscous creep law v = c F_t fitted on the walk's stances, each SCENARIOS stance predicted")
+    ap.add_argument("--unload-split", metavar="SCENARIO",
+                    help="a standing y-push scenario: x cmd-vs-meas RMS split by the right foot's load, the x peak, the feet's load split")
+    ap.add_argument("--walk-margin", action="store_true",
+                    help="the walk's min margin: lift-off, commanded margin, the law's terms at equal times")
+    ap.add_argument("--noslip", action="store_true", help="--slip-events: also MuJoCo with noslip_iterations 10")
     ap.add_argument("--dither", choices=("com", "zmp"), help="the plant response: dither on the commanded CoM or ZMP")
     ap.add_argument("--axes", default="x,y")
     ap.add_argument("--walk", action="store_true", help="during the walk (its push removed), per support phase")
@@ -707,6 +1086,7 @@ def main() -> None:
     ap.add_argument("--amplitude-um", type=float, default=2.0, help="dither amplitude from 20 Hz [um]")
     ap.add_argument("--low-amplitude-um", type=float, default=10.0, help="dither amplitude below 20 Hz [um]")
     ap.add_argument("--kv500", action="store_true", help="also MuJoCo with kv 500 (kp 5e4)")
+    ap.add_argument("--stiff-contact", action="store_true", help="--rigid-com: also MuJoCo with a stiffer contact (solref 0.003, solimp 0.95-0.99), kv 2000, both")
     ap.add_argument("--no-anchor", action="store_true", help="--walk-events: also PyBullet with friction anchors off")
     args = ap.parse_args()
     engines = [e.strip() for e in args.engines.split(",")]
@@ -718,14 +1098,29 @@ def main() -> None:
         walk_events_table(engines, [w.strip() for w in args.walks.split(",")], args.controller, variants, pb)
     if args.creep:
         creep_table(engines, args.creep)
+    if args.slip_events:
+        variants = {"noslip 10": {"noslip_iterations": 10}} if args.noslip else {}
+        slip_events_table(engines, [w.strip() for w in args.slip_events.split(",")], variants)
+    if args.creep_law:
+        creep_law_table(engines, [w.strip() for w in args.creep_law.split(",")])
+    if args.unload_split:
+        unload_split_table(engines, args.unload_split, [3.0, 3.3, 3.4, 3.5])
+    if args.walk_margin:
+        walk_margin_table(engines)
     if args.survival_scan:
-        d, fs = args.survival_scan.split(":")
-        survival_scan_table(engines, float(d), [float(v) for v in fs.split(",")], args.no_anchor)
+        parts = args.survival_scan.split(":")
+        profile = parts[0] if len(parts) == 3 else "rectangle"
+        survival_scan_table(engines, float(parts[-2]), [float(v) for v in parts[-1].split(",")], args.no_anchor, profile)
     if args.command_cycle:
         variants = {"kv 500": {"servo_damping_nms": 500.0}} if args.kv500 else {}
         command_cycle_table(engines, args.command_cycle, variants)
     if args.rigid_prediction:
         rigid_prediction_table(engines, args.rigid_prediction)
+    if args.rigid_com:
+        variants = {"kv 500": {"servo_damping_nms": 500.0}} if args.kv500 else {}
+        if args.stiff_contact:
+            variants.update(STIFF_VARIANTS)
+        rigid_com_table(engines, args.rigid_com, variants)
     if args.inside_check:
         inside_table(engines, [c.strip() for c in args.inside_check.split(",")])
     if args.step_prediction:
