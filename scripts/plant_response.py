@@ -1047,6 +1047,84 @@ def walk_margin_table(engines: list[str], scenario: str = WALK, compare_at_s: tu
 
 
 
+BOX_XML = """<mujoco><option timestep="0.001" integrator="implicitfast" cone="elliptic" impratio="{impratio}" noslip_iterations="{noslip}"/>
+<worldbody><geom name="floor" type="plane" size="0 0 0.05" friction="1 0.005 0.0001"/>
+<body pos="0 0 0.05"><freejoint/><geom type="box" size="0.1 0.065 0.01" mass="{mass}" friction="1 0.005 0.0001" condim="3"
+ solref="0.005 1" solimp="0.9 0.95 0.001 0.5 2"/></body></worldbody></mujoco>"""
+"""A Talos-sized sole (0.2 x 0.13 m) as a free box on MuJoCo's floor with the backend's contact settings."""
+
+
+def box_creep(ratio: float, noslip: int = 0, impratio: float = 10.0, mass_kg: float = 45.0, hold_s: float = 0.5) -> float:
+    """The free box of :data:`BOX_XML` settled 0.5 s, then pushed horizontally by ``ratio`` times its
+    weight for ``hold_s``: how far it creeps (m), i.e. MuJoCo's soft-friction creep of a resting
+    body inside the cone (a ratio above 1 slides)."""
+    import mujoco
+
+    m = mujoco.MjModel.from_xml_string(BOX_XML.format(impratio=impratio, noslip=noslip, mass=mass_kg))
+    d = mujoco.MjData(m)
+    for _ in range(500):
+        mujoco.mj_step(m, d)
+    x0 = float(d.qpos[0])
+    for _ in range(int(round(hold_s / m.opt.timestep))):
+        d.xfrc_applied[1, :3] = (ratio * mass_kg * 9.81, 0.0, 0.0)
+        mujoco.mj_step(m, d)
+    return float(d.qpos[0]) - x0
+
+
+def contact_ratio_table(scenario: str = WALK, sliding_ratio: float = 0.98) -> None:
+    """MuJoCo only: the walk's stances per contact point. After every step the foot-floor contacts
+    of the backend (:meth:`MuJoCoBackend.foot_contacts`); per full stance (above 200 N) the contacts
+    per sample, the median of the smallest normal force among them, the median and 90th percentile
+    of the largest per-contact friction ratio, the fraction of samples with a contact at
+    ``sliding_ratio`` or more (sliding at its cone), the sole's displacement over the stance and the
+    path it covers on samples with / without such a contact; beside it the free box's creep
+    (:func:`box_creep`) at the walk's foot-level ratio 0.13, with and without noslip."""
+    from wholebody.scenario.loader import load_scenario
+    from wholebody.scenario.runner import TalosRun
+    from wholebody.scenario.schema import with_engine
+
+    run = TalosRun(with_engine(load_scenario(LIBRARY / f"{WALKS.get(scenario, scenario)}.yaml"), "mujoco"))
+    backend, step, rec = run.backend, run.backend.step, []
+
+    def recorded_step():
+        step()
+        rec.append(backend.foot_contacts())
+
+    backend.step = recorded_step
+    ts = run.run_to_end().timeseries
+    t = ts["time_s"]
+    print("| stance (foot, [s]) | contacts per sample | median smallest normal force [N] | largest per-contact ratio: median / 90 % | "
+          "samples with a contact at >= 0.98 | sole displacement [mm] | sole path with / without such a contact [mm] |")
+    print("|---|---|---|---|---|---|---|")
+    for side, a, b in heavy_stretches(ts):
+        if b - a < 500:
+            continue
+        counts, fmin, rmax, sliding = [], [], [], []
+        for k in range(a, b):
+            pts = rec[k][side]
+            counts.append(len(pts))
+            fn = np.array([p[3] for p in pts])
+            ft = np.array([np.hypot(p[4][0], p[4][1]) for p in pts])
+            r = ft / np.maximum(fn, 1e-9)
+            fmin.append(fn.min() if fn.size else np.nan)
+            rmax.append(r.max() if r.size else np.nan)
+            sliding.append(bool(r.size and r.max() >= sliding_ratio))
+        sole = ts[f"sole_{side}_m"][a - 1:b, :2]
+        step_len = np.hypot(*np.diff(sole, axis=0).T)
+        sl = np.array(sliding)
+        disp = 1e3 * float(np.hypot(*(sole[-1] - sole[0])))
+        u, c = np.unique(counts, return_counts=True)
+        print(f"| {side}, {t[a]:.3f}-{t[b - 1]:.3f} | {', '.join(f'{n}: {m}' for n, m in zip(u, c))} | {np.nanmedian(fmin):.0f} | "
+              f"{np.nanmedian(rmax):.3f} / {np.nanpercentile(rmax, 90):.3f} | {sl.mean():.3f} | {disp:.3f} | "
+              f"{1e3 * step_len[sl].sum():.3f} / {1e3 * step_len[~sl].sum():.3f} |", flush=True)
+    print()
+    print("| free box (0.2 x 0.13 m, 45 kg), 0.13 x its weight for 0.5 s | creep [mm] |")
+    print("|---|---|")
+    for name, kw in (("impratio 10", {}), ("impratio 10, noslip 10", {"noslip": 10}), ("impratio 100", {"impratio": 100.0})):
+        print(f"| {name} | {1e3 * box_creep(0.13, **kw):.4f} |", flush=True)
+
+
+
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--engines", default="pybullet,mujoco")
@@ -1076,6 +1154,8 @@ def main() -> None:
                     help="a standing y-push scenario: x cmd-vs-meas RMS split by the right foot's load, the x peak, the feet's load split")
     ap.add_argument("--walk-margin", action="store_true",
                     help="the walk's min margin: lift-off, commanded margin, the law's terms at equal times")
+    ap.add_argument("--contact-ratios", action="store_true",
+                    help="MuJoCo: the walk's stances per contact point (per-contact friction ratios), and a free box's creep")
     ap.add_argument("--noslip", action="store_true", help="--slip-events: also MuJoCo with noslip_iterations 10")
     ap.add_argument("--dither", choices=("com", "zmp"), help="the plant response: dither on the commanded CoM or ZMP")
     ap.add_argument("--axes", default="x,y")
@@ -1107,6 +1187,8 @@ def main() -> None:
         unload_split_table(engines, args.unload_split, [3.0, 3.3, 3.4, 3.5])
     if args.walk_margin:
         walk_margin_table(engines)
+    if args.contact_ratios:
+        contact_ratio_table()
     if args.survival_scan:
         parts = args.survival_scan.split(":")
         profile = parts[0] if len(parts) == 3 else "rectangle"

@@ -278,3 +278,15 @@ def test_law_terms_add_up_to_the_tracking_law():
         assert abs(u[1] - mu[k] - (pos[k] + vel[k])) < 1e-15
     np.testing.assert_allclose(vel, law.K_y[1] * (cd - rd), rtol=1e-15)
     assert law.K_y[1] > 0.1 and law.K_y[0] > 1.0
+
+
+def test_box_creep_inside_and_outside_the_cone():
+    """MuJoCo's free box on the backend's contact settings: at 0.13 x its weight it creeps less
+    than 0.05 mm in 0.5 s and noslip cuts that at least 10 x; at 1.2 x its weight (outside the
+    cone, friction 1) it slides, its displacement within 10 % of (0.2 g) t^2 / 2."""
+    mod = _module()
+    inside = mod.box_creep(0.13)
+    assert 0.0 < inside < 5e-5
+    assert abs(mod.box_creep(0.13, noslip=10)) < 0.1 * inside
+    sliding = mod.box_creep(1.2)
+    assert abs(sliding / (0.5 * 0.2 * 9.81 * 0.5 ** 2) - 1.0) < 0.1
