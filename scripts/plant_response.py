@@ -1054,19 +1054,24 @@ BOX_XML = """<mujoco><option timestep="0.001" integrator="implicitfast" cone="el
 """A Talos-sized sole (0.2 x 0.13 m) as a free box on MuJoCo's floor with the backend's contact settings."""
 
 
-def box_creep(ratio: float, noslip: int = 0, impratio: float = 10.0, mass_kg: float = 45.0, hold_s: float = 0.5) -> float:
-    """The free box of :data:`BOX_XML` settled 0.5 s, then pushed horizontally by ``ratio`` times its
-    weight for ``hold_s``: how far it creeps (m), i.e. MuJoCo's soft-friction creep of a resting
-    body inside the cone (a ratio above 1 slides)."""
+def box_creep(ratio: float, noslip: int = 0, impratio: float = 10.0, mass_kg: float = 45.0, hold_s: float = 0.5,
+              normal_n: float | None = None) -> float:
+    """The free box of :data:`BOX_XML` (``mass_kg``; pressed down by an extra force so that the
+    floor carries ``normal_n``, default its weight) settled 0.5 s, then pushed horizontally by
+    ``ratio`` times that normal load for ``hold_s``: how far it creeps (m), i.e. MuJoCo's
+    soft-friction creep of a resting body inside the cone (a ratio above 1 slides)."""
     import mujoco
 
     m = mujoco.MjModel.from_xml_string(BOX_XML.format(impratio=impratio, noslip=noslip, mass=mass_kg))
     d = mujoco.MjData(m)
+    normal = mass_kg * 9.81 if normal_n is None else float(normal_n)
+    down = normal - mass_kg * 9.81
     for _ in range(500):
+        d.xfrc_applied[1, :3] = (0.0, 0.0, -down)
         mujoco.mj_step(m, d)
     x0 = float(d.qpos[0])
     for _ in range(int(round(hold_s / m.opt.timestep))):
-        d.xfrc_applied[1, :3] = (ratio * mass_kg * 9.81, 0.0, 0.0)
+        d.xfrc_applied[1, :3] = (ratio * normal, 0.0, -down)
         mujoco.mj_step(m, d)
     return float(d.qpos[0]) - x0
 
@@ -1078,7 +1083,9 @@ def contact_ratio_table(scenario: str = WALK, sliding_ratio: float = 0.98) -> No
     of the largest per-contact friction ratio, the fraction of samples with a contact at
     ``sliding_ratio`` or more (sliding at its cone), the sole's displacement over the stance and the
     path it covers on samples with / without such a contact; beside it the free box's creep
-    (:func:`box_creep`) at the walk's foot-level ratio 0.13, with and without noslip."""
+    (:func:`box_creep`) at the walk's foot-level ratio 0.13 on a standing foot's load, heavy and
+    light (MuJoCo's constraint softness scales with the contact body's inverse inertia), with and
+    without noslip."""
     from wholebody.scenario.loader import load_scenario
     from wholebody.scenario.runner import TalosRun
     from wholebody.scenario.schema import with_engine
@@ -1118,10 +1125,12 @@ def contact_ratio_table(scenario: str = WALK, sliding_ratio: float = 0.98) -> No
               f"{np.nanmedian(rmax):.3f} / {np.nanpercentile(rmax, 90):.3f} | {sl.mean():.3f} | {disp:.3f} | "
               f"{1e3 * step_len[sl].sum():.3f} / {1e3 * step_len[~sl].sum():.3f} |", flush=True)
     print()
-    print("| free box (0.2 x 0.13 m, 45 kg), 0.13 x its weight for 0.5 s | creep [mm] |")
+    print("| free box (0.2 x 0.13 m) on 441 N (45 kg x g), pushed at 0.13 x 441 N for 0.5 s | creep [mm] |")
     print("|---|---|")
-    for name, kw in (("impratio 10", {}), ("impratio 10, noslip 10", {"noslip": 10}), ("impratio 100", {"impratio": 100.0})):
-        print(f"| {name} | {1e3 * box_creep(0.13, **kw):.4f} |", flush=True)
+    for name, kw in (("45 kg, impratio 10", {}), ("45 kg, noslip 10", {"noslip": 10}), ("45 kg, impratio 100", {"impratio": 100.0}),
+                     ("5 kg pressed down to 441 N", {"mass_kg": 5.0}), ("1 kg pressed down to 441 N", {"mass_kg": 1.0}),
+                     ("1 kg pressed down to 441 N, noslip 10", {"mass_kg": 1.0, "noslip": 10})):
+        print(f"| {name} | {1e3 * box_creep(0.13, normal_n=45.0 * 9.81, **kw):.4f} |", flush=True)
 
 
 

@@ -283,10 +283,13 @@ def test_law_terms_add_up_to_the_tracking_law():
 def test_box_creep_inside_and_outside_the_cone():
     """MuJoCo's free box on the backend's contact settings: at 0.13 x its weight it creeps less
     than 0.05 mm in 0.5 s and noslip cuts that at least 10 x; at 1.2 x its weight (outside the
-    cone, friction 1) it slides, its displacement within 10 % of (0.2 g) t^2 / 2."""
+    cone, friction 1) it slides, its displacement within 10 % of (0.2 g) t^2 / 2; a 1 kg box pressed
+    to the same normal load creeps more than 10 x the 45 kg one."""
     mod = _module()
     inside = mod.box_creep(0.13)
     assert 0.0 < inside < 5e-5
     assert abs(mod.box_creep(0.13, noslip=10)) < 0.1 * inside
     sliding = mod.box_creep(1.2)
     assert abs(sliding / (0.5 * 0.2 * 9.81 * 0.5 ** 2) - 1.0) < 0.1
+    light = mod.box_creep(0.13, mass_kg=1.0, normal_n=45.0 * 9.81)
+    assert light > 10.0 * inside  # the same loads on a light body: MuJoCo's softness scales with 1 / mass
