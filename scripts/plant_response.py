@@ -1134,6 +1134,39 @@ def contact_ratio_table(scenario: str = WALK, sliding_ratio: float = 0.98) -> No
 
 
 
+def creep_servo_table(kvs: tuple[float, ...] = (100.0, 300.0, 500.0, 1000.0, 2000.0), walk_kvs: tuple[float, ...] = (300.0, 500.0, 1000.0)) -> None:
+    """MuJoCo only: the feet's slip against the servo gains (kp = kv / 10 ms) and the integrator.
+    Standing, a constant 60 N x force at the CoM from 1.0 s (:func:`force_step_run`): how far the
+    left sole moves in the 0.5 s after the onset and in the 0.5 s before it, per kv, with and
+    without noslip (10), implicitfast, and explicit Euler at kv 100 (explicit Euler falls at the
+    default gains); then the undelayed walk's summary slip and its full stances' creep
+    (:func:`stance_creep`) per kv."""
+    from dataclasses import replace
+
+    from wholebody.scenario.loader import load_scenario
+    from wholebody.scenario.runner import run_scenario
+    from wholebody.scenario.schema import with_engine
+    from wholebody.sim.engines import default_settings
+
+    print("| integrator | kv [N m s/rad] (kp = kv / 10 ms) | noslip iterations | standing, 60 N x push: left sole moves in its first 0.5 s [mm] | in the 0.5 s before the push [mm] |")
+    print("|---|---|---|---|---|")
+    cases = [("implicitfast", kv, ns) for kv in kvs for ns in (0, 10)] + [("euler", 100.0, 0), ("euler", 100.0, 10)]
+    for integ, kv, ns in cases:
+        ts = force_step_run("mujoco", 0, 60.0, 1.0, 1.5, sim_overrides={"integrator": integ, "servo_damping_nms": kv, "noslip_iterations": ns})
+        p = ts["sole_left_m"][:, :2]
+        print(f"| {integ} | {kv:g} | {ns} | {1e3 * float(np.hypot(*(p[-1] - p[1000]))):.4f} | {1e3 * float(np.hypot(*(p[1000] - p[500]))):.4f} |", flush=True)
+    print()
+    print("| kv [N m s/rad] | walk: summary slip [mm] | full stances: creep above 200 N [mm] | their largest friction ratios |")
+    print("|---|---|---|---|")
+    for kv in walk_kvs:
+        r = run_scenario(with_engine(load_scenario(LIBRARY / f"{WALK}.yaml"), "mujoco"),
+                         sim_settings=replace(default_settings("mujoco", 0.001), servo_damping_nms=kv))
+        rows = [x for x in stance_creep(r.timeseries) if 1.0 < x["touchdown_s"] < 6.5]
+        print(f"| {kv:g} | {1e3 * r.summary['contact']['max_slip_m']:.3f} | {min(x['creep_mm'] for x in rows):.3f}-{max(x['creep_mm'] for x in rows):.3f} | "
+              f"{min(x['max_ratio'] for x in rows):.2f}-{max(x['max_ratio'] for x in rows):.2f} |", flush=True)
+
+
+
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--engines", default="pybullet,mujoco")
@@ -1165,6 +1198,8 @@ def main() -> None:
                     help="the walk's min margin: lift-off, commanded margin, the law's terms at equal times")
     ap.add_argument("--contact-ratios", action="store_true",
                     help="MuJoCo: the walk's stances per contact point (per-contact friction ratios), and a free box's creep")
+    ap.add_argument("--creep-servo", action="store_true",
+                    help="MuJoCo: the feet's slip against the servo gains and the integrator (standing push, the walk)")
     ap.add_argument("--noslip", action="store_true", help="--slip-events: also MuJoCo with noslip_iterations 10")
     ap.add_argument("--dither", choices=("com", "zmp"), help="the plant response: dither on the commanded CoM or ZMP")
     ap.add_argument("--axes", default="x,y")
@@ -1198,6 +1233,8 @@ def main() -> None:
         walk_margin_table(engines)
     if args.contact_ratios:
         contact_ratio_table()
+    if args.creep_servo:
+        creep_servo_table()
     if args.survival_scan:
         parts = args.survival_scan.split(":")
         profile = parts[0] if len(parts) == 3 else "rectangle"
