@@ -692,29 +692,37 @@ def command_cycle_table(engines: list[str], controller: str, variants: dict) -> 
 
 
 
-def survival_scan_table(engines: list[str], direction_deg: float, forces_n: list[float], no_anchor: bool = False) -> None:
+def survival_scan_table(engines: list[str], direction_deg: float, forces_n: list[float], no_anchor: bool = False,
+                        profile: str = "rectangle") -> None:
     """The bisections' standing rectangle case (robust, 0.1 s at 1.0 s, 3 s run) at each force, per
-    engine (and PyBullet with friction anchors off): fell or not, and the capture steps taken (count,
-    last touchdown)."""
+    engine (and PyBullet with friction anchors off): fell or not (and when), and the capture steps
+    taken (count, last touchdown). ``profile`` "worst_case": the worst-case bisection's case instead
+    (the push (16) of ``forces_n`` read as energy_gamma in gamma(theta), from 0.3 s, 8 s runs)."""
     from wholebody.scenario.runner import run_scenario
     from wholebody.scenario.schema import validate_scenario
 
     runs = [(e, e, None) for e in engines] + ([("pybullet", "pybullet, anchors off", {"friction_anchor": False})] if no_anchor else [])
-    print(f"| force [N] at {direction_deg:g} deg | " + " | ".join(f"{n}: fell (capture steps, last touchdown [s])" for _, n, _ in runs) + " |")
+    head = "energy [gamma]" if profile == "worst_case" else "force [N]"
+    print(f"| {head} at {direction_deg:g} deg | " + " | ".join(f"{n}: fell (capture steps, last touchdown [s])" for _, n, _ in runs) + " |")
     print("|---|" + "---|" * len(runs))
     a = np.radians(direction_deg)
     for f in forces_n:
         cells = []
         for engine, _, sim in runs:
-            data = {"robot": "talos", "controller": "robust", "duration_s": 3.0, "gait": {"type": "stand"}, "engine": engine,
-                    "pushes": [{"start_s": 1.0, "duration_s": 0.1, "profile": "rectangle",
-                                "force_n": [float(f * np.cos(a)), float(f * np.sin(a)), 0.0]}]}
+            if profile == "worst_case":
+                push = {"start_s": 0.3, "profile": "worst_case", "direction_deg": float(direction_deg), "energy_gamma": float(f)}
+            else:
+                push = {"start_s": 1.0, "duration_s": 0.1, "profile": "rectangle",
+                        "force_n": [float(f * np.cos(a)), float(f * np.sin(a)), 0.0]}
+            data = {"robot": "talos", "controller": "robust", "duration_s": 8.0 if profile == "worst_case" else 3.0,
+                    "gait": {"type": "stand"}, "engine": engine, "pushes": [push]}
             if sim:
                 data["sim"] = sim
             s = run_scenario(validate_scenario(data)).summary
             steps = s["capture_steps"]
             last = f"{steps[-1]['touchdown_s']:.3f}" if steps else "-"
-            cells.append(f"{'yes' if s['fell'] else 'no'} ({len(steps)}, {last})")
+            fell = f"yes at {s['fall_time_s']:.2f} s" if s["fell"] and s["fall_time_s"] is not None else ("yes" if s["fell"] else "no")
+            cells.append(f"{fell} ({len(steps)}, {last})")
         print(f"| {f:g} | " + " | ".join(cells) + " |", flush=True)
 
 
@@ -919,6 +927,246 @@ def creep_law_table(engines: list[str], targets: list[str], fit_on: str = "0 ms"
 
 
 
+def rms_by_load(err_m: np.ndarray, load_n: np.ndarray, mask: np.ndarray, threshold_n: float = 200.0) -> dict:
+    """The RMS of ``err_m`` over the samples of ``mask`` split by ``load_n`` below / at or above
+    ``threshold_n``: (sample count, RMS [m]) each, NaN RMS for an empty part."""
+    e, f, m = np.asarray(err_m, dtype=float), np.asarray(load_n, dtype=float), np.asarray(mask, dtype=bool)
+    out = {}
+    for name, part in (("below", m & (f < threshold_n)), ("above", m & (f >= threshold_n))):
+        out[name] = (int(part.sum()), float(np.sqrt(np.mean(e[part] ** 2))) if part.any() else float("nan"))
+    return out
+
+
+def unload_split_table(engines: list[str], scenario: str, times_s: list[float]) -> None:
+    """A standing scenario with a y push (the 2.5 gamma_y worst case), per engine: the x
+    commanded-vs-measured RMS during the push split by the unloading (right) foot's load
+    (:func:`rms_by_load`), when that foot first carries less than 5 % of the weight, the x peak error
+    (raw, at a CoP jump or not, and of the running median), and at ``times_s`` the total measured
+    ZMP y with each foot's load and CoP y in its sole (the split of the load between the feet)."""
+    from wholebody.scenario.loader import load_scenario
+    from wholebody.scenario.runner import TalosRun
+    from wholebody.scenario.schema import with_engine
+
+    print("| engine | cmd-vs-meas RMS x during the push [mm] | right foot < 200 N: samples, RMS x [mm] | >= 200 N: samples, RMS x [mm] | "
+          "right foot below 5 % of the weight from [s] | peak x / sigma_x (at [s], at a jump) | running median: peak x / sigma_x | "
+          "at t [s]: ZMP y [mm]; right foot load [N]; CoP y in the sole left / right [mm] |")
+    print("|---|---|---|---|---|---|---|---|")
+    for engine in engines:
+        run = TalosRun(with_engine(load_scenario(LIBRARY / f"{scenario}.yaml"), engine))
+        weight_n = float(run.params.mass_kg * run.settings.gravity_mps2)
+        result = run.run_to_end()
+        ts, summ = result.timeseries, result.summary
+        t = ts["time_s"]
+        pushed = np.any(ts["push_force_n"] != 0.0, axis=1)
+        d = ts["zmp_contacts_m"][:, 0] - ts["zmp_cmd_m"][:, 0]
+        fr = ts["force_right_n"][:, 2]
+        split = rms_by_load(d, fr, pushed & np.isfinite(d))
+        low = np.flatnonzero(fr < 0.05 * weight_n)
+        ex = ts["zmp_contacts_m"][:, 0] - ts["zmp_ref_m"][:, 0]
+        sig = summ["zmp"]["x"]["sigma_m"]
+        k = int(np.nanargmax(np.abs(ex)))
+        jumps = np.union1d(one_sample_jumps(ts["zmp_contacts_m"][:, 0]), one_sample_jumps(ts["zmp_contacts_m"][:, 1]))
+        med = running_median(ex)
+        cells = []
+        for tt in times_s:
+            j = int(np.searchsorted(t, tt))
+            cells.append(f"{t[j]:.1f}: {1e3 * ts['zmp_contacts_m'][j, 1]:.1f}; {fr[j]:.0f}; "
+                         f"{1e3 * (ts['cop_left_m'][j, 1] - ts['sole_left_m'][j, 1]):.1f} / {1e3 * (ts['cop_right_m'][j, 1] - ts['sole_right_m'][j, 1]):.1f}")
+        rms = 1e3 * float(np.sqrt(np.mean(d[pushed & np.isfinite(d)] ** 2)))
+        print(f"| {engine} | {rms:.3f} | {split['below'][0]}, {1e3 * split['below'][1]:.3f} | {split['above'][0]}, {1e3 * split['above'][1]:.3f} | "
+              f"{t[low[0]] if low.size else float('nan'):.3f} | {abs(ex[k]) / sig:.3f} ({t[k]:.3f}, {'yes' if np.any(np.abs(jumps - k) <= 3) else 'no'}) | "
+              f"{float(np.nanmax(np.abs(med))) / sig:.3f} | {'; '.join(cells)} |", flush=True)
+
+
+
+def law_terms(gain: tuple[float, float], com_m: np.ndarray, com_vel_mps: np.ndarray, com_ref_m: np.ndarray,
+              com_ref_vel_mps: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """The feedback of (6) on one axis, u - mu = K (x_hat - phi), split into its position term
+    k_p (c - c_ref) and its velocity term k_v (cd - cd_ref) (m, per sample)."""
+    kp, kv = float(gain[0]), float(gain[1])
+    return (kp * (np.asarray(com_m, dtype=float) - np.asarray(com_ref_m, dtype=float)),
+            kv * (np.asarray(com_vel_mps, dtype=float) - np.asarray(com_ref_vel_mps, dtype=float)))
+
+
+def walk_margin_table(engines: list[str], scenario: str = WALK, compare_at_s: tuple[float, ...] = (3.92, 3.94, 3.96)) -> None:
+    """The walk's min support margin per engine: the first lift-off after the push (the measured
+    contact flag turning off), the commanded ZMP's margin at the next sample and its smallest value
+    in the 0.1 s after, the measured min margin (time, ms after that lift-off, measured - commanded
+    ZMP y there), that foot's planned lift-off with the normal force left at it and when the force
+    falls below 5 % of the weight, and at ``compare_at_s`` (equal times on both engines) the CoM y error, its velocity
+    error and u - mu in y split into the law's position and velocity terms (:func:`law_terms`)."""
+    from wholebody.gait.support_region import signed_margin
+    from wholebody.scenario.loader import load_scenario
+    from wholebody.scenario.runner import TalosRun
+    from wholebody.scenario.schema import with_engine
+
+    print("| engine | lift-off after the push [s] (foot) | commanded margin at the first sample without that contact / its min in the 0.1 s after [mm] | "
+          "min margin [mm] (at [s], ms after the lift-off) | commanded margin there / measured - commanded y there [mm] | "
+          "at t [s]: CoM y error [mm], velocity error [mm/s]; u - mu y = position + velocity term [mm] | "
+          "that foot: planned lift-off [s], its normal force there [N], below 5 % of the weight from [s] |")
+    print("|---|---|---|---|---|---|---|")
+    for engine in engines:
+        run = TalosRun(with_engine(load_scenario(LIBRARY / f"{WALKS.get(scenario, scenario)}.yaml"), engine))
+        ts = run.run_to_end().timeseries
+        ref, gain = run.controller._reference, run.controller.law.K_y
+        t = ts["time_s"]
+        n = len(t)
+        pushed = np.flatnonzero(np.any(ts["push_force_n"] != 0.0, axis=1))
+        offs = []
+        for side in ("left", "right"):
+            c = np.asarray(ts[f"contact_{side}"], dtype=bool)
+            offs += [(int(k), side) for k in np.flatnonzero(c[:-1] & ~c[1:]) + 1 if k > pushed[0]]
+        k_off, side = min(offs)
+
+        def cmd_margin(k: int) -> float:
+            poly = ts["support_polygon_m"][k]
+            poly = poly[np.isfinite(poly[:, 0])]
+            u = ts["zmp_cmd_m"][k]
+            return float(signed_margin((float(u[0]), float(u[1])), poly))
+
+        window = range(k_off, min(k_off + 100, n))
+        cmin = min(cmd_margin(k) for k in window)
+        km = int(np.nanargmin(ts["support_margin_m"]))
+        pos, vel = law_terms(gain, ts["com_meas_m"][:, 1], ts["com_vel_meas_mps"][:, 1], ref.com_m[:n, 1], ref.com_vel_mps[:n, 1])
+        cells = []
+        for tt in compare_at_s:
+            k = int(np.searchsorted(t, tt))
+            cells.append(f"{t[k]:.2f}: {1e3 * (ts['com_meas_m'][k, 1] - ref.com_m[k, 1]):.1f}, "
+                         f"{1e3 * (ts['com_vel_meas_mps'][k, 1] - ref.com_vel_mps[k, 1]):.1f}; "
+                         f"{1e3 * (ts['zmp_cmd_m'][k, 1] - ref.zmp_m[k, 1]):.1f} = {1e3 * pos[k]:.1f} + {1e3 * vel[k]:.1f}")
+        weight_n = float(run.params.mass_kg * run.settings.gravity_mps2)
+        plan = np.asarray(run.controller.planned_contact[side][:n], dtype=bool)
+        planned_offs = np.flatnonzero(plan[:-1] & ~plan[1:]) + 1
+        j = int(planned_offs[planned_offs <= k_off][-1])
+        fz = ts[f"force_{side}_n"][:, 2]
+        k5 = j + int(np.flatnonzero(fz[j:] < 0.05 * weight_n)[0])
+        print(f"| {engine} | {t[k_off]:.3f} ({side}) | {1e3 * cmd_margin(k_off):.1f} / {1e3 * cmin:.1f} | "
+              f"{1e3 * ts['support_margin_m'][km]:.1f} ({t[km]:.3f}, {int(round(1e3 * (t[km] - t[k_off])))}) | "
+              f"{1e3 * cmd_margin(km):.1f} / {1e3 * (ts['zmp_contacts_m'][km, 1] - ts['zmp_cmd_m'][km, 1]):.1f} | {'; '.join(cells)} | "
+              f"{t[j]:.3f}, {fz[j - 1]:.0f}, {t[k5]:.3f} |", flush=True)
+
+
+
+BOX_XML = """<mujoco><option timestep="0.001" integrator="implicitfast" cone="elliptic" impratio="{impratio}" noslip_iterations="{noslip}"/>
+<worldbody><geom name="floor" type="plane" size="0 0 0.05" friction="1 0.005 0.0001"/>
+<body pos="0 0 0.05"><freejoint/><geom type="box" size="0.1 0.065 0.01" mass="{mass}" friction="1 0.005 0.0001" condim="3"
+ solref="0.005 1" solimp="0.9 0.95 0.001 0.5 2"/></body></worldbody></mujoco>"""
+"""A Talos-sized sole (0.2 x 0.13 m) as a free box on MuJoCo's floor with the backend's contact settings."""
+
+
+def box_creep(ratio: float, noslip: int = 0, impratio: float = 10.0, mass_kg: float = 45.0, hold_s: float = 0.5,
+              normal_n: float | None = None) -> float:
+    """The free box of :data:`BOX_XML` (``mass_kg``; pressed down by an extra force so that the
+    floor carries ``normal_n``, default its weight) settled 0.5 s, then pushed horizontally by
+    ``ratio`` times that normal load for ``hold_s``: how far it creeps (m), i.e. MuJoCo's
+    soft-friction creep of a resting body inside the cone (a ratio above 1 slides)."""
+    import mujoco
+
+    m = mujoco.MjModel.from_xml_string(BOX_XML.format(impratio=impratio, noslip=noslip, mass=mass_kg))
+    d = mujoco.MjData(m)
+    normal = mass_kg * 9.81 if normal_n is None else float(normal_n)
+    down = normal - mass_kg * 9.81
+    for _ in range(500):
+        d.xfrc_applied[1, :3] = (0.0, 0.0, -down)
+        mujoco.mj_step(m, d)
+    x0 = float(d.qpos[0])
+    for _ in range(int(round(hold_s / m.opt.timestep))):
+        d.xfrc_applied[1, :3] = (ratio * normal, 0.0, -down)
+        mujoco.mj_step(m, d)
+    return float(d.qpos[0]) - x0
+
+
+def contact_ratio_table(scenario: str = WALK, sliding_ratio: float = 0.98) -> None:
+    """MuJoCo only: the walk's stances per contact point. After every step the foot-floor contacts
+    of the backend (:meth:`MuJoCoBackend.foot_contacts`); per full stance (above 200 N) the contacts
+    per sample, the median of the smallest normal force among them, the median and 90th percentile
+    of the largest per-contact friction ratio, the fraction of samples with a contact at
+    ``sliding_ratio`` or more (sliding at its cone), the sole's displacement over the stance and the
+    path it covers on samples with / without such a contact; beside it the free box's creep
+    (:func:`box_creep`) at the walk's foot-level ratio 0.13 on a standing foot's load, heavy and
+    light (MuJoCo's constraint softness scales with the contact body's inverse inertia), with and
+    without noslip."""
+    from wholebody.scenario.loader import load_scenario
+    from wholebody.scenario.runner import TalosRun
+    from wholebody.scenario.schema import with_engine
+
+    run = TalosRun(with_engine(load_scenario(LIBRARY / f"{WALKS.get(scenario, scenario)}.yaml"), "mujoco"))
+    backend, step, rec = run.backend, run.backend.step, []
+
+    def recorded_step():
+        step()
+        rec.append(backend.foot_contacts())
+
+    backend.step = recorded_step
+    ts = run.run_to_end().timeseries
+    t = ts["time_s"]
+    print("| stance (foot, [s]) | contacts per sample | median smallest normal force [N] | largest per-contact ratio: median / 90 % | "
+          "samples with a contact at >= 0.98 | sole displacement [mm] | sole path with / without such a contact [mm] |")
+    print("|---|---|---|---|---|---|---|")
+    for side, a, b in heavy_stretches(ts):
+        if b - a < 500:
+            continue
+        counts, fmin, rmax, sliding = [], [], [], []
+        for k in range(a, b):
+            pts = rec[k][side]
+            counts.append(len(pts))
+            fn = np.array([p[3] for p in pts])
+            ft = np.array([np.hypot(p[4][0], p[4][1]) for p in pts])
+            r = ft / np.maximum(fn, 1e-9)
+            fmin.append(fn.min() if fn.size else np.nan)
+            rmax.append(r.max() if r.size else np.nan)
+            sliding.append(bool(r.size and r.max() >= sliding_ratio))
+        sole = ts[f"sole_{side}_m"][a - 1:b, :2]
+        step_len = np.hypot(*np.diff(sole, axis=0).T)
+        sl = np.array(sliding)
+        disp = 1e3 * float(np.hypot(*(sole[-1] - sole[0])))
+        u, c = np.unique(counts, return_counts=True)
+        print(f"| {side}, {t[a]:.3f}-{t[b - 1]:.3f} | {', '.join(f'{n}: {m}' for n, m in zip(u, c))} | {np.nanmedian(fmin):.0f} | "
+              f"{np.nanmedian(rmax):.3f} / {np.nanpercentile(rmax, 90):.3f} | {sl.mean():.3f} | {disp:.3f} | "
+              f"{1e3 * step_len[sl].sum():.3f} / {1e3 * step_len[~sl].sum():.3f} |", flush=True)
+    print()
+    print("| free box (0.2 x 0.13 m) on 441 N (45 kg x g), pushed at 0.13 x 441 N for 0.5 s | creep [mm] |")
+    print("|---|---|")
+    for name, kw in (("45 kg, impratio 10", {}), ("45 kg, noslip 10", {"noslip": 10}), ("45 kg, impratio 100", {"impratio": 100.0}),
+                     ("5 kg pressed down to 441 N", {"mass_kg": 5.0}), ("1 kg pressed down to 441 N", {"mass_kg": 1.0}),
+                     ("1 kg pressed down to 441 N, noslip 10", {"mass_kg": 1.0, "noslip": 10})):
+        print(f"| {name} | {1e3 * box_creep(0.13, normal_n=45.0 * 9.81, **kw):.4f} |", flush=True)
+
+
+
+def creep_servo_table(kvs: tuple[float, ...] = (100.0, 300.0, 500.0, 1000.0, 2000.0), walk_kvs: tuple[float, ...] = (300.0, 500.0, 1000.0)) -> None:
+    """MuJoCo only: the feet's slip against the servo gains (kp = kv / 10 ms) and the integrator.
+    Standing, a constant 60 N x force at the CoM from 1.0 s (:func:`force_step_run`): how far the
+    left sole moves in the 0.5 s after the onset and in the 0.5 s before it, per kv, with and
+    without noslip (10), implicitfast, and explicit Euler at kv 100 (explicit Euler falls at the
+    default gains); then the undelayed walk's summary slip and its full stances' creep
+    (:func:`stance_creep`) per kv."""
+    from dataclasses import replace
+
+    from wholebody.scenario.loader import load_scenario
+    from wholebody.scenario.runner import run_scenario
+    from wholebody.scenario.schema import with_engine
+    from wholebody.sim.engines import default_settings
+
+    print("| integrator | kv [N m s/rad] (kp = kv / 10 ms) | noslip iterations | standing, 60 N x push: left sole moves in its first 0.5 s [mm] | in the 0.5 s before the push [mm] |")
+    print("|---|---|---|---|---|")
+    cases = [("implicitfast", kv, ns) for kv in kvs for ns in (0, 10)] + [("euler", 100.0, 0), ("euler", 100.0, 10)]
+    for integ, kv, ns in cases:
+        ts = force_step_run("mujoco", 0, 60.0, 1.0, 1.5, sim_overrides={"integrator": integ, "servo_damping_nms": kv, "noslip_iterations": ns})
+        p = ts["sole_left_m"][:, :2]
+        print(f"| {integ} | {kv:g} | {ns} | {1e3 * float(np.hypot(*(p[-1] - p[1000]))):.4f} | {1e3 * float(np.hypot(*(p[1000] - p[500]))):.4f} |", flush=True)
+    print()
+    print("| kv [N m s/rad] | walk: summary slip [mm] | full stances: creep above 200 N [mm] | their largest friction ratios |")
+    print("|---|---|---|---|")
+    for kv in walk_kvs:
+        r = run_scenario(with_engine(load_scenario(LIBRARY / f"{WALK}.yaml"), "mujoco"),
+                         sim_settings=replace(default_settings("mujoco", 0.001), servo_damping_nms=kv))
+        rows = [x for x in stance_creep(r.timeseries) if 1.0 < x["touchdown_s"] < 6.5]
+        print(f"| {kv:g} | {1e3 * r.summary['contact']['max_slip_m']:.3f} | {min(x['creep_mm'] for x in rows):.3f}-{max(x['creep_mm'] for x in rows):.3f} | "
+              f"{min(x['max_ratio'] for x in rows):.2f}-{max(x['max_ratio'] for x in rows):.2f} |", flush=True)
+
+
+
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--engines", default="pybullet,mujoco")
@@ -938,12 +1186,20 @@ def main() -> None:
     ap.add_argument("--rigid-com", type=float, metavar="N",
                     help="the rigid posture's CoM error (c~ inf) in the compare scenario predicted from an N-newton step, split feet / joints")
     ap.add_argument("--command-cycle", metavar="CONTROLLER", help="the compare scenario: 500 Hz alternation of u, clamp")
-    ap.add_argument("--survival-scan", metavar="DIR:F1,F2,...", help="rectangles at these forces along DIR deg: fell?")
+    ap.add_argument("--survival-scan", metavar="DIR:F1,F2,...", help="rectangles at these forces along DIR deg: fell? (worst_case:DIR:E1,...: the worst case at these gamma)")
     ap.add_argument("--creep", metavar="WALK", help="per stance of WALK (a key of WALKS or a scenario): sole creep, friction ratio")
     ap.add_argument("--slip-events", metavar="SCENARIOS",
                     help="comma-separated scenarios (keys of WALKS or library names): where the summary's slip and friction ratio occur")
     ap.add_argument("--creep-law", metavar="SCENARIOS",
                     help="the viscous creep law v = c F_t fitted on the walk's stances, each SCENARIOS stance predicted")
+    ap.add_argument("--unload-split", metavar="SCENARIO",
+                    help="a standing y-push scenario: x cmd-vs-meas RMS split by the right foot's load, the x peak, the feet's load split")
+    ap.add_argument("--walk-margin", action="store_true",
+                    help="the walk's min margin: lift-off, commanded margin, the law's terms at equal times")
+    ap.add_argument("--contact-ratios", action="store_true",
+                    help="MuJoCo: the walk's stances per contact point (per-contact friction ratios), and a free box's creep")
+    ap.add_argument("--creep-servo", action="store_true",
+                    help="MuJoCo: the feet's slip against the servo gains and the integrator (standing push, the walk)")
     ap.add_argument("--noslip", action="store_true", help="--slip-events: also MuJoCo with noslip_iterations 10")
     ap.add_argument("--dither", choices=("com", "zmp"), help="the plant response: dither on the commanded CoM or ZMP")
     ap.add_argument("--axes", default="x,y")
@@ -971,9 +1227,18 @@ def main() -> None:
         slip_events_table(engines, [w.strip() for w in args.slip_events.split(",")], variants)
     if args.creep_law:
         creep_law_table(engines, [w.strip() for w in args.creep_law.split(",")])
+    if args.unload_split:
+        unload_split_table(engines, args.unload_split, [3.0, 3.3, 3.4, 3.5])
+    if args.walk_margin:
+        walk_margin_table(engines)
+    if args.contact_ratios:
+        contact_ratio_table()
+    if args.creep_servo:
+        creep_servo_table()
     if args.survival_scan:
-        d, fs = args.survival_scan.split(":")
-        survival_scan_table(engines, float(d), [float(v) for v in fs.split(",")], args.no_anchor)
+        parts = args.survival_scan.split(":")
+        profile = parts[0] if len(parts) == 3 else "rectangle"
+        survival_scan_table(engines, float(parts[-2]), [float(v) for v in parts[-1].split(",")], args.no_anchor, profile)
     if args.command_cycle:
         variants = {"kv 500": {"servo_damping_nms": 500.0}} if args.kv500 else {}
         command_cycle_table(engines, args.command_cycle, variants)

@@ -249,3 +249,47 @@ def test_loaded_intervals_place_the_slip_and_the_peak_ratio():
     assert abs(r["ratio"] - 0.6) < 1e-12 and r["ratio_after_start_ms"] == 0 and r["ratio_force_n"] == 100.0
     assert r["ratio_from_event_ms"] == 0 and r["event"] == "touchdown"
     assert abs(r["heavy_ratio"] - 150.0 / 900.0) < 1e-12
+
+
+def test_rms_by_load_splits_the_error_by_the_foot_load():
+    """Error 1 mm where the foot carries 100 N, 0.1 mm at 500 N, masked samples ignored."""
+    mod = _module()
+    err = np.array([1e-3, -1e-3, 1e-4, -1e-4, 5.0])
+    load = np.array([100.0, 150.0, 500.0, 200.0, 0.0])
+    r = mod.rms_by_load(err, load, np.array([True, True, True, True, False]))
+    assert r["below"][0] == 2 and abs(r["below"][1] - 1e-3) < 1e-15
+    assert r["above"][0] == 2 and abs(r["above"][1] - 1e-4) < 1e-15
+    assert np.isnan(mod.rms_by_load(err, load, np.zeros(5, dtype=bool))["below"][1])
+
+
+def test_law_terms_add_up_to_the_tracking_law():
+    """The position and velocity terms with the robust gain on Talos add up to the project's
+    TrackingLaw.zmp_command minus mu on y (1e-15 m), and each is its gain times its error."""
+    from wholebody.body.model import load_robot_model
+    from wholebody.control.robust import design_gains
+
+    mod = _module()
+    law = design_gains("robust", load_robot_model("talos").robot_params()).law
+    rng = np.random.default_rng(3)
+    c, cd, r, rd, mu = rng.normal(0.0, 0.01, (5, 50))
+    pos, vel = mod.law_terms(law.K_y, c, cd, r, rd)
+    for k in range(50):
+        u = law.zmp_command(np.array([0.0, mu[k]]), np.array([[0.0, 0.0], [r[k], rd[k]]]), np.array([[0.0, 0.0], [c[k], cd[k]]]))
+        assert abs(u[1] - mu[k] - (pos[k] + vel[k])) < 1e-15
+    np.testing.assert_allclose(vel, law.K_y[1] * (cd - rd), rtol=1e-15)
+    assert law.K_y[1] > 0.1 and law.K_y[0] > 1.0
+
+
+def test_box_creep_inside_and_outside_the_cone():
+    """MuJoCo's free box on the backend's contact settings: at 0.13 x its weight it creeps less
+    than 0.05 mm in 0.5 s and noslip cuts that at least 10 x; at 1.2 x its weight (outside the
+    cone, friction 1) it slides, its displacement within 10 % of (0.2 g) t^2 / 2; a 1 kg box pressed
+    to the same normal load creeps more than 10 x the 45 kg one."""
+    mod = _module()
+    inside = mod.box_creep(0.13)
+    assert 0.0 < inside < 5e-5
+    assert abs(mod.box_creep(0.13, noslip=10)) < 0.1 * inside
+    sliding = mod.box_creep(1.2)
+    assert abs(sliding / (0.5 * 0.2 * 9.81 * 0.5 ** 2) - 1.0) < 0.1
+    light = mod.box_creep(0.13, mass_kg=1.0, normal_n=45.0 * 9.81)
+    assert light > 10.0 * inside  # the same loads on a light body: MuJoCo's softness scales with 1 / mass
