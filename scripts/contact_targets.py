@@ -4,7 +4,7 @@ Usage: python scripts/contact_targets.py [--friction F] [--only quiet,capture,wa
        [--quiet-s 10] [--options 'key=value,...'] (controller options, Python literals)
        [--sim 'key=value,...'] (SimSettings fields overriding the defaults, e.g.
        'friction_anchor=True,friction_erp=0.01') [--gait 'key: value, ...'] (added to the walks'
-       gait mappings, e.g. 'zmp_transfer_s: 0.1') [--engine mujoco]
+       gait mappings, e.g. 'zmp_transfer_s: 0.1') [--engine mujoco] [--push-start 3.7] (the walk's push)
 Engine PyBullet (SimSettings defaults unless --sim), oracle sensing. One line per run: fell, peak ZMP error
 (mm and sigma, whole run incl. t = 0), commanded-vs-measured RMS during pushes, the summary's
 contact entry, the measured ZMP std from 3 s on, the mean internal force over the last 0.5 s; for
@@ -90,6 +90,7 @@ def main() -> None:
     ap.add_argument("--options", default="")
     ap.add_argument("--sim", default="")
     ap.add_argument("--gait", default="")
+    ap.add_argument("--push-start", type=float, default=3.7, help="start of the walk's push [s]")
     ap.add_argument("--engine", default="", help="pybullet (default) or mujoco (--sim then does not apply)")
     a = ap.parse_args()
     options = eval(f"dict({a.options})")  # noqa: S307 (a measurement script, options typed by hand)
@@ -108,7 +109,8 @@ def main() -> None:
     if "walk" in only:
         line("walk 8 steps + 0.7 gamma_y half-sine", "robot: talos\ncontroller: robust\nduration_s: 8.5\n" + g +
              f"gait: {{type: walk, n_steps: 8, step_length_m: 0.1, step_duration_s: 0.8{extra}}}\npushes:\n"
-             "  - {start_s: 3.7, axis: y, energy_gamma: 0.7, profile: half_sine, duration_s: 0.2}\n", options)
+             f"  - {{start_s: {a.push_start}, axis: y, energy_gamma: 0.7, profile: half_sine, duration_s: 0.2}}\n",
+             options)
     if "walk2" in only:  # the short walk of tests/test_wrench_distribution.py
         line("walk 2 steps", "robot: talos\ncontroller: robust\nduration_s: 2.4\n" + g +
              f"gait: {{type: walk, n_steps: 2, step_length_m: 0.1, step_duration_s: 0.8{extra}}}\n", options)
