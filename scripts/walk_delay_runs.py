@@ -14,6 +14,7 @@ Usage:
   python scripts/walk_delay_runs.py --profile oracle,nominal --engine pybullet,mujoco
   python scripts/walk_delay_runs.py --options 'default|walk_plan_lead_s=0;walk_double_support_gain_scale=1' --seeds 0,1,2
   python scripts/walk_delay_runs.py --sim 'friction_anchor=true'
+  python scripts/walk_delay_runs.py --profile oracle,nominal --engine pybullet,mujoco --push-shifts-ms=-20,-10,10,20
 """
 
 from __future__ import annotations
@@ -38,7 +39,7 @@ def _pairs(text: str) -> dict:
     return {k.strip(): _value(v) for k, v in (item.split("=", 1) for item in text.split(";") if item.strip())}
 
 
-def run(path: Path, engine: str, options: dict, seed: int | None, sim: dict) -> dict:
+def run(path: Path, engine: str, options: dict, seed: int | None, sim: dict, push_shift_s: float = 0.0) -> dict:
     from wholebody.scenario.runner import run_scenario
     from wholebody.scenario.schema import validate_scenario
 
@@ -50,6 +51,8 @@ def run(path: Path, engine: str, options: dict, seed: int | None, sim: dict) -> 
         data["seed"] = seed
     if sim:
         data["sim"] = {**(data.get("sim") or {}), **sim}
+    if push_shift_s:
+        data["pushes"] = [{**p, "start_s": round(p["start_s"] + push_shift_s, 6)} for p in data.get("pushes", [])]
     r = run_scenario(validate_scenario(data))
     ts, s = r.timeseries, r.summary
     t = ts["time_s"]
@@ -71,6 +74,7 @@ def run(path: Path, engine: str, options: dict, seed: int | None, sim: dict) -> 
     touchdowns.sort()
     return {
         "peak": np.nanmax(err, axis=0) / sigma,
+        "peak_y_time_s": float(t[int(np.nanargmax(err[:, 1]))]),
         "peak_before_push": np.nanmax(err[t < push_start], axis=0) / sigma,
         "fast_ss_mm": 1e3 * np.sqrt(np.mean(fast[window & ~double] ** 2, axis=0)),
         "fast_ds_mm": 1e3 * np.sqrt(np.mean(fast[window & double] ** 2, axis=0)),
@@ -87,28 +91,31 @@ def main() -> None:
     ap.add_argument("--options", default="default", help="variants separated by |, each key=value;key=value")
     ap.add_argument("--seeds", default="", help="seeds (default: the scenario's)")
     ap.add_argument("--sim", default="", help="sim keys, key=value;... (PyBullet)")
+    ap.add_argument("--push-shifts-ms", default="0", help="shifts of the pushes' start [ms], e.g. -20,-10,10,20")
     ap.add_argument("--touchdowns", action="store_true", help="print the touch-downs of each run")
     args = ap.parse_args()
     paths = [Path(args.scenario)] if args.scenario else [SCENARIOS[p] for p in args.profile.split(",")]
     seeds = [int(s) for s in args.seeds.split(",")] if args.seeds else [None]
     sim = _pairs(args.sim)
-    print("| scenario | engine | seed | options | peak / sigma x | peak / sigma y | before the push x / y "
+    shifts = [float(v) for v in args.push_shifts_ms.split(",")]
+    print("| scenario | engine | seed | push shift [ms] | options | peak / sigma x | peak / sigma y | t of peak y [s] "
+          "| before the push x / y "
           "| >50 Hz ZMP error SS x / y [mm] | DS x / y [mm] | cmd-vs-meas RMS x / y [mm] | min margin [mm] | fell |")
-    print("|---|---|---|---|---|---|---|---|---|---|---|---|")
+    print("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|")
     for path in paths:
         for engine in args.engine.split(","):
-            for seed in seeds:
-                for variant in args.options.split("|"):
-                    r = run(path, engine, _pairs(variant), seed, sim)
-                    name = path.stem.replace("_walk_8_steps_lateral_push", "")
-                    print(f"| {name} | {engine} | {'-' if seed is None else seed} | {variant} | {r['peak'][0]:.3f} | "
-                          f"{r['peak'][1]:.3f} | {r['peak_before_push'][0]:.3f} / {r['peak_before_push'][1]:.3f} | "
-                          f"{r['fast_ss_mm'][0]:.2f} / {r['fast_ss_mm'][1]:.2f} | {r['fast_ds_mm'][0]:.2f} / "
-                          f"{r['fast_ds_mm'][1]:.2f} | {r['cmd_rms_mm'][0]:.2f} / {r['cmd_rms_mm'][1]:.2f} | "
-                          f"{r['min_margin_mm']:.1f} | {'yes' if r['fell'] else 'no'} |", flush=True)
-                    if args.touchdowns:
-                        print("    touch-downs (t, N, max |z - mu| y in 15 ms [mm]): " + ", ".join(
-                            f"{a:.3f} {f:.0f} {1e3 * e:.0f}" for a, f, e in r["touchdowns"]), flush=True)
+            for seed, shift, variant in ((s, h, v) for s in seeds for h in shifts for v in args.options.split("|")):
+                r = run(path, engine, _pairs(variant), seed, sim, 1e-3 * shift)
+                name = path.stem.replace("_walk_8_steps_lateral_push", "")
+                print(f"| {name} | {engine} | {'-' if seed is None else seed} | {shift:+.0f} | {variant} | "
+                      f"{r['peak'][0]:.3f} | {r['peak'][1]:.4f} | {r['peak_y_time_s']:.3f} | "
+                      f"{r['peak_before_push'][0]:.3f} / {r['peak_before_push'][1]:.3f} | "
+                      f"{r['fast_ss_mm'][0]:.2f} / {r['fast_ss_mm'][1]:.2f} | {r['fast_ds_mm'][0]:.2f} / "
+                      f"{r['fast_ds_mm'][1]:.2f} | {r['cmd_rms_mm'][0]:.2f} / {r['cmd_rms_mm'][1]:.2f} | "
+                      f"{r['min_margin_mm']:.1f} | {'yes' if r['fell'] else 'no'} |", flush=True)
+                if args.touchdowns:
+                    print("    touch-downs (t, N, max |z - mu| y in 15 ms [mm]): " + ", ".join(
+                        f"{a:.3f} {f:.0f} {1e3 * e:.0f}" for a, f, e in r["touchdowns"]), flush=True)
 
 
 if __name__ == "__main__":

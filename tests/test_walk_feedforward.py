@@ -7,7 +7,8 @@ from types import SimpleNamespace
 import numpy as np
 import pytest
 
-from wholebody.control.walk_feedforward import (DEFAULT_DOUBLE_SUPPORT_GAIN_SCALE, DEFAULT_PLAN_LEAD_S,
+from wholebody.control.walk_feedforward import (DEFAULT_DOUBLE_SUPPORT_GAIN_SCALE, DEFAULT_LANDING_SPEED_MPS,
+                                                 DEFAULT_LIFTOFF_SPEED_MPS, DEFAULT_PLAN_LEAD_S,
                                                  WalkFeedforward, WalkFeedforwardConfig)
 from wholebody.exceptions import ParameterError
 
@@ -56,6 +57,7 @@ def test_double_support_scales_the_inner_gains_and_single_support_restores_them(
 
 
 @pytest.mark.parametrize("key,value", [("walk_plan_lead_s", -0.01), ("walk_double_support_gain_scale", float("nan")),
+                                       ("walk_landing_speed_mps", -1e-3), ("walk_landing_height_m", float("inf")),
                                        ("walk_double_support_gain_scale", True)])
 def test_bad_values_name_the_option(key, value):
     with pytest.raises(ParameterError, match=f"controller_options.{key}"):
@@ -95,3 +97,70 @@ def test_the_delayed_walk_stops_ringing_and_keeps_the_bound():
     assert np.all(off_ringing > 2.7e-3) and off_peak[0] > 0.55
     assert np.all(on_ringing < 2.2e-3) and np.all(on_ringing < 0.7 * off_ringing)
     assert on_peak[0] < 0.45 and on_peak[1] < 1.0
+
+
+def test_soft_landing_ends_in_a_slow_descent_and_starts_with_a_slow_rise():
+    from wholebody.gait.swing_foot import soft_landing, swing_positions
+
+    n, dt = 600, 1e-3
+    start, end = np.array([0.0, 0.085, 0.0]), np.array([0.2, 0.085, 0.0])
+    plan = swing_positions(start, end, 0.05, np.arange(n) / n)
+    out = soft_landing(plan, end, n * dt, 1e-4, 4e-3, 2e-4, 3e-3)  # landing 25 ms, lift-off 67 ms
+    v = np.diff(np.vstack([out, end]), axis=0) / dt
+    # the last 25 ms: straight down at 4 mm/s onto the touch-down point
+    np.testing.assert_allclose(v[-25:, 2], -4e-3, rtol=1e-9)
+    np.testing.assert_allclose(out[-25:, :2], np.tile(end[:2], (25, 1)), atol=1e-12)
+    np.testing.assert_allclose(out[-25, 2], 1e-4, atol=1e-12)
+    # the first 67 ms: straight up at 3 mm/s from the lift-off point
+    k_u = int(np.ceil(2e-4 / 3e-3 / dt))
+    np.testing.assert_allclose(v[:k_u - 1, 2], 3e-3, rtol=1e-9)
+    np.testing.assert_allclose(out[:k_u, :2], np.tile(start[:2], (k_u, 1)), atol=1e-12)
+    # in between the planned swing, faster: the same peak height (plus the offsets), the same path
+    assert abs(out[:, 2].max() - 0.05) < 3e-4
+    assert np.all(np.abs(v[:, 2]) < 1.2 * np.abs(np.diff(np.vstack([plan, end]), axis=0)[:, 2] / dt).max())
+    np.testing.assert_allclose(out[:, 0].min(), 0.0, atol=1e-12)
+    # without a lift-off ramp the swing starts as planned (zero height and speed at lift-off)
+    plain = soft_landing(plan, end, n * dt, 1e-4, 4e-3)
+    np.testing.assert_allclose(plain[0], start, atol=1e-12)
+    assert plain[1, 2] < 1e-6
+    with pytest.raises(ParameterError):
+        soft_landing(plan, end, n * dt, 0.01, 0.01)  # 1 s of landing in a 0.6 s swing
+
+
+def _walk_reference(n: int = 1000):
+    from wholebody.gait.swing_foot import swing_positions
+
+    left = np.ones(n, dtype=bool)
+    left[100:700] = False
+    pos_left = np.tile([0.0, 0.085, 0.0], (n, 1))
+    pos_left[100:700] = swing_positions(pos_left[99], [0.2, 0.085, 0.0], 0.05, np.arange(600) / 600)
+    pos_left[700:] = [0.2, 0.085, 0.0]
+    return SimpleNamespace(n=n, sole_position_m={"left": pos_left, "right": np.tile([0.1, -0.085, 0.0], (n, 1))},
+                           in_contact={"left": left, "right": np.ones(n, dtype=bool)})
+
+
+def test_landing_reference_changes_only_the_swings_of_a_delayed_walk():
+    import dataclasses
+
+    @dataclasses.dataclass(frozen=True)
+    class Ref:
+        n: int
+        sole_position_m: dict
+        in_contact: dict
+
+    raw = _walk_reference()
+    ref = Ref(raw.n, raw.sole_position_m, raw.in_contact)
+    for delay, walking in ((0, True), (3, False)):
+        assert WalkFeedforward(WalkFeedforwardConfig(), delay, walking, 1e-3).landing_reference(ref) is ref
+    off = WalkFeedforwardConfig(walk_landing_speed_mps=0.0, walk_liftoff_speed_mps=0.0)
+    assert WalkFeedforward(off, 3, True, 1e-3).landing_reference(ref) is ref
+    soft = WalkFeedforward(WalkFeedforwardConfig(), 3, True, 1e-3).landing_reference(ref)
+    left, plan = soft.sole_position_m["left"], ref.sole_position_m["left"]
+    np.testing.assert_array_equal(left[:100], plan[:100])
+    np.testing.assert_array_equal(left[700:], plan[700:])
+    np.testing.assert_array_equal(soft.sole_position_m["right"], ref.sole_position_m["right"])
+    assert np.abs(left[100:700] - plan[100:700]).max() > 1e-3
+    np.testing.assert_allclose(np.diff(left[680:701, 2]) / 1e-3, -DEFAULT_LANDING_SPEED_MPS, rtol=1e-9)
+    np.testing.assert_allclose(np.diff(left[100:160, 2]) / 1e-3, DEFAULT_LIFTOFF_SPEED_MPS, rtol=1e-9)
+    with pytest.raises(ParameterError, match="controller_options.walk_landing_height_m"):
+        WalkFeedforward(WalkFeedforwardConfig(walk_landing_height_m=0.002), 3, True, 1e-3).landing_reference(ref)

@@ -219,6 +219,7 @@ class TrackingController:
         self._inner.reset(state.com_in_world_m, state.com_vel_in_world_mps)
         # walking with delay (:mod:`.walk_feedforward`): plan lead, double-support gain
         self.walk_feedforward = WalkFeedforward(self._walk_config, delay_samples, self._reference.is_walking, self.dt_s)
+        self._reference = self.walk_feedforward.landing_reference(self._reference)  # soft landings (with delay)
         self._inner.reference_com_m = self._reference.com_m[0].copy()
         config = self.contact_config
         if self.delay_gains is not None and "internal_force_admittance_mps_per_n" not in self._explicit:
@@ -274,6 +275,7 @@ class TrackingController:
         walk = self.walk_feedforward
         if walk.active:
             walk.set_gains(inner, ref, k)
+        walk.update_roll(state, ref, k)
         try:
             out = inner.step(u_des, zmp, c, cd, polygon)
         except ParameterError:  # measured polygon degenerate (a foot tipping on an edge): use the plan
@@ -375,6 +377,7 @@ class TrackingController:
     def _targets(self, k: int, com_xy: np.ndarray, zmp_cmd: np.ndarray | None) -> BodyTargets:
         ref = self._reference
         soles = self.contact.sole_targets(k, ref)
+        soles = self.walk_feedforward.correct_soles(soles)
         return BodyTargets(
             com_in_world_m=np.array([com_xy[0], com_xy[1], ref.com_height_m]),
             left_sole_in_world=soles["left"],
