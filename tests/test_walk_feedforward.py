@@ -85,18 +85,27 @@ def _walk(options: dict):
     return peak, ringing
 
 
+# the lead and the double-support gain alone (the soft swing ends and the roll correction off)
+_LEAD_AND_SCALE = {"walk_landing_speed_mps": 0.0, "walk_liftoff_speed_mps": 0.0, "walk_swing_roll_gain_per_s": 0.0}
+
+
 @pytest.mark.physics
 def test_the_delayed_walk_stops_ringing_and_keeps_the_bound():
     # PyBullet (friction anchors, main's default), oracle, 3 ms, the first 2.2 s of the 8-step walk
     # (two transfers), measured: off: peak 0.602 / 0.743 sigma, ZMP error above ~50 Hz 4.01 / 3.03 mm
-    # RMS (the 70 Hz ringing); on (the defaults, lead 20 ms): 0.287 / 0.922 sigma, 1.48 / 1.67 mm
+    # RMS (the 70 Hz ringing); lead and scale (lead 20 ms): 0.287 / 0.922 sigma, 1.48 / 1.67 mm
     # (lead 15 ms: 0.339 / 0.554, 1.66 / 1.76 mm; anchors off, lead 15: off 0.722 / 0.911, 5.75 / 4.19 mm,
-    # on 0.319 / 0.956, 1.66 / 1.66 mm).
-    off_peak, off_ringing = _walk({"walk_plan_lead_s": 0.0, "walk_double_support_gain_scale": 1.0})
-    on_peak, on_ringing = _walk({})
+    # on 0.319 / 0.956, 1.66 / 1.66 mm); all parts (the defaults): 0.459 / 0.620 sigma, 2.25 / 1.89 mm.
+    off_peak, off_ringing = _walk({"walk_plan_lead_s": 0.0, "walk_double_support_gain_scale": 1.0, **_LEAD_AND_SCALE})
+    on_peak, on_ringing = _walk(_LEAD_AND_SCALE)
     assert np.all(off_ringing > 2.7e-3) and off_peak[0] > 0.55
     assert np.all(on_ringing < 2.2e-3) and np.all(on_ringing < 0.7 * off_ringing)
     assert on_peak[0] < 0.45 and on_peak[1] < 1.0
+    # the soft swing ends and the roll correction: y 0.922 -> 0.620 sigma_y, x pays (0.287 -> 0.459)
+    # (their touch-down loads are measured on the whole walk in docs/realism.md: the 341-369 N landings go)
+    all_peak, all_ringing = _walk({})
+    assert all_peak[1] < 0.72 and all_peak[1] < on_peak[1] - 0.2
+    assert all_peak[0] < 0.55 and np.all(all_ringing < 0.8 * off_ringing)
 
 
 def test_soft_landing_ends_in_a_slow_descent_and_starts_with_a_slow_rise():
@@ -164,3 +173,36 @@ def test_landing_reference_changes_only_the_swings_of_a_delayed_walk():
     np.testing.assert_allclose(np.diff(left[100:160, 2]) / 1e-3, DEFAULT_LIFTOFF_SPEED_MPS, rtol=1e-9)
     with pytest.raises(ParameterError, match="controller_options.walk_landing_height_m"):
         WalkFeedforward(WalkFeedforwardConfig(walk_landing_height_m=0.002), 3, True, 1e-3).landing_reference(ref)
+
+
+def test_swing_roll_correction_integrates_the_measured_roll_and_decays_in_stance():
+    import math
+
+    ref = SimpleNamespace(n=100, in_contact=_reference().in_contact,
+                          sole_rotation={"left": np.eye(3), "right": np.eye(3)})
+    a = 4e-4  # the swing sole measured rolled by 0.4 mrad about x
+
+    def rx(angle):
+        c, s = math.cos(angle), math.sin(angle)
+        return np.array([[1.0, 0.0, 0.0], [0.0, c, -s], [0.0, s, c]])
+
+    pose = np.eye(4)
+    pose[:3, :3] = rx(a)
+    state = SimpleNamespace(left_sole_in_world=pose, right_sole_in_world=np.eye(4))
+    ff = WalkFeedforward(WalkFeedforwardConfig(), 3, True, 1e-3)
+    for k in range(40, 60):  # the left foot's swing in _reference
+        ff.update_roll(state, ref, k)
+    np.testing.assert_allclose(ff.roll_rad["left"], -20.0 * 1e-3 * 20 * math.sin(a), rtol=1e-12)
+    assert ff.roll_rad["right"] == 0.0
+    soles = ff.correct_soles({"left": np.eye(4), "right": np.eye(4)})
+    np.testing.assert_allclose(soles["left"][:3, :3], rx(ff.roll_rad["left"]), atol=1e-15)
+    np.testing.assert_array_equal(soles["right"], np.eye(4))
+    before = ff.roll_rad["left"]
+    for k in range(60, 110):  # on the ground: decays with 50 ms
+        ff.update_roll(state, ref, k)
+    np.testing.assert_allclose(ff.roll_rad["left"], before * math.exp(-50e-3 / 0.05), rtol=1e-9)
+    # without delay (or standing) nothing is read or changed
+    off = WalkFeedforward(WalkFeedforwardConfig(), 0, True, 1e-3)
+    off.update_roll(state, ref, 45)
+    targets = {"left": np.eye(4), "right": np.eye(4)}
+    assert off.correct_soles(targets) is targets and off.roll_rad["left"] == 0.0
