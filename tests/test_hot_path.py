@@ -533,16 +533,17 @@ def test_a_stale_compiled_readout_is_not_used(monkeypatch):
 
 def _ik_pair(model, q0):
     """A WholeBodyIK and a reference one whose every step is PlaCo's solve(True) with the joint
-    limits in the QP (the code before the check-then-resolve path)."""
+    limits in the QP (the code before the check-then-resolve path). A subclass, not a closure on
+    the instance: no reference cycle keeps an IK (and its PlaCo wrapper) alive after the test
+    (tests/test_ik_reuse.py counts on wrappers released at once)."""
     from wholebody.body.ik import WholeBodyIK
 
-    ik, ref = WholeBodyIK(model, q0), WholeBodyIK(model, q0)
+    class WithLimits(WholeBodyIK):
+        def _solve_step(self) -> None:
+            self.solver.enable_joint_limits(True)
+            self.solver.solve(True)
 
-    def step_with_limits():
-        ref.solver.enable_joint_limits(True)
-        ref.solver.solve(True)
-    ref._solve_step = step_with_limits
-    return ik, ref
+    return WholeBodyIK(model, q0), WithLimits(model, q0)
 
 
 def _grippers_inside(model, q0, rad):

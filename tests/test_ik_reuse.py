@@ -30,6 +30,9 @@ def test_live_ik_instances_never_share_a_wrapper(model):
 
 
 def test_a_released_wrapper_is_reused_and_gives_identical_numbers(model):
+    # IKs of earlier tests held in reference cycles (a TalosRun's) are released by the collection
+    # below too: collect them first, so that the only wrapper released there is `first`'s
+    gc.collect()
     ik_module._FREE_WRAPPERS.clear()
     first = WholeBodyIK(model)
     q_fresh = _solve_to_shifted_com(model, first)

@@ -4,7 +4,7 @@
 
 * ``package_version``: ``wholebody.__version__`` (pyproject's version);
 * ``source_hash``: the first 16 hex digits of the SHA-256 over the package's source files
-  (``wholebody/**/*.py`` and ``*.yaml``, and the robot files ``robots/*.yaml`` beside the package
+  (``wholebody/**/*.py``, ``*.pyx`` (the compiled hot paths' sources) and ``*.yaml``, and the robot files ``robots/*.yaml`` beside the package
   when present), path and content, sorted by path. It changes with any edit of the code that
   runs a case, committed or not, and with nothing else (docs, tests, scripts);
 * ``git_commit``: ``git rev-parse HEAD`` of the checkout the package lives in, with ``-dirty``
@@ -25,7 +25,7 @@ from functools import lru_cache
 from pathlib import Path
 
 PACKAGE_DIR = Path(__file__).resolve().parent
-SOURCE_SUFFIXES = (".py", ".yaml")
+SOURCE_SUFFIXES = (".py", ".pyx", ".yaml")
 HASH_HEX_DIGITS = 16
 
 

@@ -142,6 +142,11 @@ class MuJoCoBackend:
         self._v_take = np.concatenate([[3, 4, 5], self.mj_v_indices]) if whole else None
         self._contact_force = mujoco.mj_contactForce
         self._compiled = _compiled_readout()
+        con = d.contact  # the compiled code takes int32 contact indices and float64 data (mjtNum)
+        if self._compiled is not None and not (
+                con.geom.dtype == con.dim.dtype == con.efc_address.dtype == np.int32
+                and con.frame.dtype == con.pos.dtype == d.efc_force.dtype == d.sensordata.dtype == np.float64):
+            self._compiled = None
         self._obj_body = int(mujoco.mjtObj.mjOBJ_BODY)
         self._elliptic = int(m.opt.cone) == int(mujoco.mjtCone.mjCONE_ELLIPTIC)
         self._acc = np.zeros(6)  # mj_objectAcceleration's output (angular, linear)
