@@ -14,6 +14,7 @@ of latency. The loop is the one scheduled for ``design`` ms (controller option
 Usage: python scripts/inner_loop_delay_margins.py --design 1,3,10 --extra 0,1,2,3,5 --scale 1 --axis x,y
        python scripts/inner_loop_delay_margins.py --design 3 --extra 0,1,2 --axis x --options '{"force_lead_x_s2": 3e-5}'
        python scripts/inner_loop_delay_margins.py --design 3 --extra 0 --scale 1,1.5,2,3,4 --axis x,y
+       python scripts/inner_loop_delay_margins.py --design 3 --extra 0,1,2 --engine mujoco --options '{"push_schedule": false}'
 """
 
 from __future__ import annotations
@@ -26,13 +27,13 @@ import numpy as np
 
 
 def _run(args: tuple) -> tuple:
-    design, extra, scale, axis, force, plant, options = args
+    design, extra, scale, axis, force, engine, options = args
     from wholebody.scenario.runner import run_scenario
     from wholebody.scenario.schema import validate_scenario
 
     f = [force, 0.0, 0.0] if axis == "x" else [0.0, force, 0.0]
     sc = validate_scenario({
-        "robot": "talos", "controller": "robust", "duration_s": 1.8,
+        "robot": "talos", "controller": "robust", "duration_s": 1.8, "engine": engine,
         "pushes": [{"start_s": 0.3, "duration_s": 0.1, "force_n": f, "profile": "rectangle"}],
         "sensing": {"delay_ms": design + extra},
         "controller_options": {"design_delay_ms": design, "schedule_gain_scale": scale, **options}})
@@ -53,11 +54,12 @@ def main() -> None:
     ap.add_argument("--axis", default="x,y")
     ap.add_argument("--force", type=float, default=100.0)
     ap.add_argument("--jobs", type=int, default=2)
+    ap.add_argument("--engine", default="pybullet", help="pybullet | mujoco")
     ap.add_argument("--options", default="{}", help="further controller_options as JSON, e.g. "
                                                     "'{\"force_lead_x_s2\": 3e-5}' (docs/realism.md)")
     a = ap.parse_args()
     options = json.loads(a.options)
-    tasks = [(int(d), int(e), float(s), ax, a.force, None, options) for ax in a.axis.split(",") for d in a.design.split(",")
+    tasks = [(int(d), int(e), float(s), ax, a.force, a.engine, options) for ax in a.axis.split(",") for d in a.design.split(",")
              for s in a.scale.split(",") for e in a.extra.split(",")]
     print("| axis | design delay [ms] | actual delay [ms] | gain scale | cmd-vs-meas RMS during push [mm] | "
           "late ZMP RMS [mm] | ZMP left support | fell | peak error / sigma |")

@@ -205,14 +205,35 @@ def test_the_delay_schedule_applies_the_engine_setting_when_standing_only(engine
         run = TalosRun(with_engine(validate_scenario(data), engine))
         try:
             inner = run.controller._inner
-            seen[name] = (run.controller.push_settings, inner.gains.observer_order, tuple(inner.k_zmp),
+            seen[name] = (run.controller.push_settings, inner._axis_observer, tuple(inner.k_zmp),
                           inner.force_observer is not None)
         finally:
             run.close()
     settings = seen["stand 3 ms"][0]
     assert settings is not None and set(run.backend.standing_push_settings) == {3}  # measured at 3 ms only and seen["stand 3 ms"][2] == settings.k_zmp
-    assert seen["stand 3 ms"][1] == settings.observer_order
-    assert seen["stand 3 ms"][3] == (engine == "pybullet")  # the lead (and its observer) on PyBullet only
+    # PyBullet: the x lead (and its observer); MuJoCo: a second-order x momentum observer
+    assert seen["stand 3 ms"][3] == (engine == "pybullet")
+    assert (seen["stand 3 ms"][1] is not None) == (engine == "mujoco")
+    if engine == "mujoco":
+        assert seen["stand 3 ms"][1][0][0] == 2 and seen["stand 3 ms"][1][1][0] == 1
     for name in ("walk 3 ms", "stand 0 ms", "off"):
-        assert seen[name][0] is None and seen[name][1] == 1 and not seen[name][3]
+        assert seen[name][0] is None and seen[name][1] is None and not seen[name][3]
     assert seen["off"][2] == (4.0, 0.0)  # the schedule alone: k_zmp (4, 0) at 3 ms
+
+
+def test_the_per_axis_observer_filters_only_the_axis_it_is_set_for():
+    rng = np.random.default_rng(1)
+    n = 3000
+    vel = np.zeros((n, 3))
+    vel[:, :2] = rng.normal(0.0, 0.7e-3, (n, 2))
+    out = {}
+    for name, setting in (("common", None), ("x second order", ((2, 1), (50.0, None)))):
+        loop = ZmpInnerLoop(InnerLoopGains(), 90.0, 3.34, 1e-3)
+        if setting is not None:
+            loop.set_axis_observer(*setting)
+        loop.reset(np.zeros(3), np.zeros(3))
+        out[name] = np.array([loop.observe(np.zeros(2), np.zeros(3), vel[k]) for k in range(n)])
+    np.testing.assert_array_equal(out["x second order"][:, 1], out["common"][:, 1])  # y untouched
+    assert np.std(out["x second order"][500:, 0]) < 0.7 * np.std(out["common"][500:, 0])
+    with pytest.raises(ParameterError, match="observer_order"):
+        ZmpInnerLoop(InnerLoopGains(), 90.0, 3.34, 1e-3).set_axis_observer((3, 1), (None, None))

@@ -23,11 +23,12 @@ At d = 0 nothing changes (today's gains, bit-identical numbers).
 
 For standing (not walks) at the delays where it was measured, a per-engine push-response setting
 (:class:`StandingPushSettings`, per engine: each simulation backend's ``standing_push_settings``,
-handed over as ``ControllerContext.standing_push_settings`` like its servo lag) is added on top: the push-force lead of :mod:`.zmp_force_observer`,
-a residual ZMP servo in y, the momentum observer's order. It was chosen on each engine's measured
-100 N rectangles under the nominal profile with 3 ms (docs/realism.md, "The 3 ms rectangle by
-default"): the engines answer a push differently (PyBullet's ZMP jumps at the push's first
-sample, MuJoCo's rises over ~35 ms), so one setting does not serve both.
+handed over as ``ControllerContext.standing_push_settings`` like its servo lag) is added on top:
+PyBullet gets the x push-force lead of :mod:`.zmp_force_observer`, MuJoCo a second-order x
+momentum observer. Chosen on each engine's measured 100 N rectangles under the nominal profile
+with 3 ms, kept only where the delay and gain margins stay as they were (docs/realism.md, "The
+3 ms rectangle by default"): the engines answer a push differently (PyBullet's ZMP jumps at the
+push's first sample, MuJoCo's rises over ~35 ms), so one setting does not serve both.
 """
 
 from __future__ import annotations
@@ -55,14 +56,15 @@ class StandingPushSettings:
     Attributes:
         k_zmp: residual ZMP servo gain per axis (x, y), replacing :data:`K_ZMP_SCHEDULE`'s.
         force_lead_s2: tau_f^2 of the push-force lead per axis (x, y) [s^2] (0: off).
-        observer_order: the momentum observer's low-pass order (1 or 2, ``InnerLoopGains``).
-        observer_cutoff_hz: its cut-off per stage [Hz]; None: ``InnerLoopGains``' (40 Hz).
+        observer_order: the momentum observer's low-pass order per axis (x, y), 1 or 2
+            (:meth:`~wholebody.control.inner_loop.ZmpInnerLoop.set_axis_observer`).
+        observer_cutoff_hz: its cut-off per stage per axis [Hz]; None: ``InnerLoopGains``' (40 Hz).
     """
 
     k_zmp: tuple[float, float]
     force_lead_s2: tuple[float, float] = (0.0, 0.0)
-    observer_order: int = 1
-    observer_cutoff_hz: float | None = None
+    observer_order: tuple[int, int] = (1, 1)
+    observer_cutoff_hz: tuple[float | None, float | None] = (None, None)
 
 
 def standing_push_settings(table: Mapping[int, StandingPushSettings] | None,

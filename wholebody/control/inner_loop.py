@@ -70,7 +70,8 @@ class InnerLoopGains:
         force_lead_crossover_hz: crossover of that estimate's complementary filter [Hz].
         observer_order: 1 (default): f_hat is f_raw through one first-order low-pass at
             ``observer_cutoff_hz``; 2: through two in series (less of the differenced velocity's
-            white noise in f_hat: the delay schedule's MuJoCo setting, :mod:`.delay_schedule`).
+            white noise in f_hat; per axis: :meth:`ZmpInnerLoop.set_axis_observer`, the delay
+            schedule's MuJoCo x setting, :mod:`.delay_schedule`).
     """
 
     observer_cutoff_hz: float = 40.0
@@ -148,6 +149,7 @@ class ZmpInnerLoop:
         self.omega0 = float(omega0)
         self.dt_s = float(dt_s)
         self._alpha = 1.0 - math.exp(-2.0 * math.pi * gains.observer_cutoff_hz * dt_s)
+        self._axis_observer: tuple | None = None  # per-axis (order, alpha), set_axis_observer
         self.c_cmd = np.zeros(2)
         self.cd_cmd = np.zeros(2)
         self.f_hat = np.zeros(2)
@@ -182,6 +184,17 @@ class ZmpInnerLoop:
         self._time_s = 0.0
         if self.force_observer is not None:
             self.force_observer.reset()
+
+    def set_axis_observer(self, orders: tuple[int, int], cutoffs_hz: tuple[float | None, float | None]) -> None:
+        """The momentum observer per axis (x, y): low-pass order 1 or 2 and cut-off per stage [Hz] (None:
+        ``observer_cutoff_hz``), instead of the gains' common ``observer_order`` (the delay schedule's
+        standing push settings, :mod:`.delay_schedule`). Call before :meth:`reset`."""
+        if any(o not in (1, 2) for o in orders):
+            raise ParameterError("observer_order", f"must be 1 or 2 per axis, got {orders!r}")
+        hz = [self.gains.observer_cutoff_hz if c is None else float(c) for c in cutoffs_hz]
+        if not all(math.isfinite(c) and c > 0 for c in hz):
+            raise ParameterError("observer_cutoff_hz", f"must be finite positive numbers, got {cutoffs_hz!r}")
+        self._axis_observer = tuple((int(o), 1.0 - math.exp(-2.0 * math.pi * c * self.dt_s)) for o, c in zip(orders, hz))
 
     def drop_force_lead(self) -> None:
         """Stop the push-force lead (:mod:`.zmp_force_observer`) for the rest of the run: its model is
@@ -243,11 +256,21 @@ class ZmpInnerLoop:
             (h0, h1), dt, w2, m, a = self.f_hat.tolist(), self.dt_s, self.omega0**2, self.mass_kg, self._alpha
             r0 = m * (w2 * (p0 - c0) + (v0 - q0) / dt)
             r1 = m * (w2 * (p1 - c1) + (v1 - q1) / dt)
-            if self.gains.observer_order == 2:  # a first stage before the low-pass into f_hat
+            if self._axis_observer is not None:  # per axis (order, alpha): set_axis_observer
+                (o0, a0), (o1, a1) = self._axis_observer
                 s0, s1 = self._f_stage.tolist()
-                r0, r1 = s0 + a * (r0 - s0), s1 + a * (r1 - s1)
-                self._f_stage = np.array((r0, r1))
-            self.f_hat = np.array((h0 + a * (r0 - h0), h1 + a * (r1 - h1)))
+                if o0 == 2:
+                    r0 = s0 = s0 + a0 * (r0 - s0)
+                if o1 == 2:
+                    r1 = s1 = s1 + a1 * (r1 - s1)
+                self._f_stage = np.array((s0, s1))
+                self.f_hat = np.array((h0 + a0 * (r0 - h0), h1 + a1 * (r1 - h1)))
+            else:
+                if self.gains.observer_order == 2:  # a first stage before the low-pass into f_hat
+                    s0, s1 = self._f_stage.tolist()
+                    r0, r1 = s0 + a * (r0 - s0), s1 + a * (r1 - s1)
+                    self._f_stage = np.array((r0, r1))
+                self.f_hat = np.array((h0 + a * (r0 - h0), h1 + a * (r1 - h1)))
         self._cd_prev = cd.copy()
         return self.f_hat.copy()
 

@@ -212,12 +212,12 @@ class TrackingController:
         self.push_settings = push
         gains = self._gains
         if push is not None:
-            chosen = {"force_lead_x_s2": push.force_lead_s2[0], "force_lead_y_s2": push.force_lead_s2[1],
-                      "observer_order": push.observer_order}
-            if push.observer_cutoff_hz is not None:
-                chosen["observer_cutoff_hz"] = push.observer_cutoff_hz
+            chosen = {"force_lead_x_s2": push.force_lead_s2[0], "force_lead_y_s2": push.force_lead_s2[1]}
             gains = replace(gains, **{k: v for k, v in chosen.items() if k not in self._explicit})
         self._inner = ZmpInnerLoop(gains, params.mass_kg, params.omega0, self.dt_s, delay_samples)
+        if push is not None and push.observer_order != (1, 1) and not (
+                {"observer_order", "observer_cutoff_hz"} & self._explicit):
+            self._inner.set_axis_observer(push.observer_order, push.observer_cutoff_hz)
         self.delay_gains = delay_gains(design, context.actuator_lag_s,
                                        self._gains.k_z_per_s) if self._delay_schedule else None
         if self.delay_gains is not None:  # options given explicitly win over the schedule

@@ -425,11 +425,12 @@ class PyBulletBackend:
     def standing_push_settings(self) -> dict:
         """The delay schedule's standing push settings on this engine, per delay in samples
         (:class:`~wholebody.control.delay_schedule.StandingPushSettings`; docs/realism.md "The 3 ms
-        rectangle by default"). 3 ms: the x push-force lead (3e-5 s^2, the measured best), a y lead of
-        2e-5 s^2 with a y servo of 3 (the closest y setting found; 3e-5 or k_zmp 4 raise the rectangle's peak)."""
+        rectangle by default"). 3 ms: the x push-force lead, 3e-5 s^2 (the measured best; the delay and
+        gain margins as without it). No y setting: every one found that brings the y rectangle toward
+        3 mm (a y lead with a y servo) costs the delay and the gain margin."""
         from ..control.delay_schedule import StandingPushSettings
 
-        return {3: StandingPushSettings(k_zmp=(4.0, 3.0), force_lead_s2=(3.0e-5, 2.0e-5))}
+        return {3: StandingPushSettings(k_zmp=(4.0, 0.0), force_lead_s2=(3.0e-5, 0.0))}
 
     def add_payload(self, link: str, mass_kg: float, offset_in_link_m: Any) -> None:
         """Fix a point mass ``mass_kg`` (a 5 cm sphere, no collision) to ``link`` at

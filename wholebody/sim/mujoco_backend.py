@@ -174,12 +174,13 @@ class MuJoCoBackend:
     def standing_push_settings(self) -> dict:
         """The delay schedule's standing push settings on this engine, per delay in samples
         (:class:`~wholebody.control.delay_schedule.StandingPushSettings`; docs/realism.md "The 3 ms
-        rectangle by default"). 3 ms: no push-force lead (the push reaches this engine's ZMP a sample
-        late, the observer's inverse is unstable on its constants), a y servo of 4 (6 oscillates), the
-        momentum observer through two 50 Hz stages (less of the differenced velocity's noise)."""
+        rectangle by default"). 3 ms: the x momentum observer through two 50 Hz stages (less of the
+        differenced velocity's noise; margins as without it); no push-force lead (the push reaches
+        this engine's ZMP a sample late, the observer's inverse is unstable on its constants); no y
+        setting (a y servo of 4 brings the y rectangle to 3.0-3.4 mm but costs the delay margin)."""
         from ..control.delay_schedule import StandingPushSettings
 
-        return {3: StandingPushSettings(k_zmp=(4.0, 4.0), observer_order=2, observer_cutoff_hz=50.0)}
+        return {3: StandingPushSettings(k_zmp=(4.0, 0.0), observer_order=(2, 1), observer_cutoff_hz=(50.0, None))}
 
     def add_payload(self, link: str, mass_kg: float, offset_in_link_m: Sequence[float]) -> None:
         """Fix a point mass ``mass_kg`` (the inertia of a 5 cm sphere, no collision, as on
