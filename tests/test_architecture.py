@@ -14,7 +14,7 @@ PACKAGE = Path(__file__).resolve().parent.parent / "wholebody"
 
 STAGES = [
     "exceptions", "code_version", "yaml_numbers", "params", "lipm", "synthesis", "disturbances", "gait",
-    "control", "body", "sim", "sensing", "scenario", "record", "reproduce", "campaign", "report", "cli",
+    "control", "body", "sim", "sensing", "scenario", "record", "analysis", "reproduce", "campaign", "report", "cli",
 ]
 """Stages in data-path order (top-level modules and subpackages of wholebody)."""
 

@@ -1,24 +1,23 @@
-"""scripts/plant_response.py (issue 11, docs/engines.md "Disagreements, each explained"): the
-closed-loop frequency-response estimate on known discrete systems, the touchdown and support-phase
-bookkeeping, and the dither."""
+"""wholebody.analysis, the analysis of scripts/plant_response.py (issue 11, docs/engines.md
+"Disagreements, each explained"): the closed-loop frequency-response estimate on known discrete
+systems, the touchdown and support-phase bookkeeping, the dither, CoP jumps, step responses, creep,
+loaded intervals, the CoM split, the law's terms and MuJoCo's box creep."""
 
 from __future__ import annotations
 
-import importlib.util
-from pathlib import Path
-
 import numpy as np
-import pytest
 from scipy import signal
 
-SCRIPT = Path(__file__).resolve().parent.parent / "scripts" / "plant_response.py"
-
-
-def _module():
-    spec = importlib.util.spec_from_file_location("plant_response", SCRIPT)
-    mod = importlib.util.module_from_spec(spec)
-    spec.loader.exec_module(mod)
-    return mod
+from wholebody.analysis.box_creep import box_creep
+from wholebody.analysis.com_split import com_split
+from wholebody.analysis.contact_phases import rising_edges, support_phase_masks
+from wholebody.analysis.creep import creep_law_fit, creep_law_predict, stance_creep
+from wholebody.analysis.foot_load import loaded_intervals, rms_by_load
+from wholebody.analysis.frequency_response import fit_sinusoids, frequency_response
+from wholebody.analysis.law_terms import law_terms
+from wholebody.analysis.multisine import FREQS_HZ, dither_signal
+from wholebody.analysis.step_response import predict_rectangle, rms_split
+from wholebody.analysis.zmp_jumps import command_cycle, one_sample_jumps, running_median
 
 
 DT = 0.001
@@ -38,14 +37,13 @@ def _plant_exact(f_hz: np.ndarray) -> np.ndarray:
 def test_fit_sinusoids_recovers_phasors_with_offsets_per_segment():
     """Amplitudes and phases of a multisine to 1e-9 over two disjoint windows, each with its own
     constant and trend (what the per-support-phase fit relies on)."""
-    mod = _module()
     t = np.arange(3000) * DT
     true = np.array([1.0 + 0.5j, -0.2j, 0.3, 0.05 - 0.05j, 0.01j])
     y = sum((a * np.exp(1j * 2 * np.pi * f * t)).real for a, f in zip(true, FREQS))
     seg = (t > 1.5).astype(int)
     y = y + np.where(seg == 0, 3.0 + 2.0 * t, -1.0 - 0.5 * t)
     mask = (t < 1.2) | (t > 1.8)
-    got = mod.fit_sinusoids(y, t, FREQS, mask, seg)
+    got = fit_sinusoids(y, t, FREQS, mask, seg)
     assert np.max(np.abs(got - true)) < 1e-9
 
 
@@ -53,16 +51,15 @@ def test_frequency_response_in_closed_loop_is_the_plant_not_the_loop():
     """A known plant inside a feedback loop (u = r - 0.8 y, as the controller reacts to the dither's
     effect): the indirect estimate Y / U equals the plant's exact frequency response to 1e-6, while
     the naive Y / R (the closed loop) is off by far more."""
-    mod = _module()
     n = 4000
     t = np.arange(n) * DT
-    r = mod.dither_signal(t, FREQS, 1e-3, 1e-3, 0.2)
+    r = dither_signal(t, FREQS, 1e-3, 1e-3, 0.2)
     u, y = np.zeros(n), np.zeros(n)
     for k in range(n):
         y[k] = _plant_step(y[k - 1] if k else 0.0, u[k - 2] if k >= 2 else 0.0)
         u[k] = r[k] - 0.8 * y[k]
     mask = t >= 1.0
-    res = mod.frequency_response(r, u, y, t, FREQS, mask)
+    res = frequency_response(r, u, y, t, FREQS, mask)
     exact = _plant_exact(FREQS)
     assert np.max(np.abs(res["P"] / exact - 1.0)) < 1e-6
     assert np.max(np.abs(res["Y"] / res["R"] / exact - 1.0)) > 0.3
@@ -72,13 +69,12 @@ def test_frequency_response_in_closed_loop_is_the_plant_not_the_loop():
 
 
 def test_rising_edges_and_support_phases():
-    mod = _module()
     left = np.array([1, 1, 0, 0, 1, 1, 1, 1, 0, 1], dtype=bool)
     right = np.array([1, 1, 1, 1, 1, 0, 0, 1, 1, 1], dtype=bool)
-    assert list(mod.rising_edges(left)) == [4, 9]
-    assert list(mod.rising_edges(right)) == [7]
+    assert list(rising_edges(left)) == [4, 9]
+    assert list(rising_edges(right)) == [7]
     ts = {"time_s": np.arange(10) * DT, "contact_left": left, "contact_right": right}
-    ph = mod.support_phase_masks(ts, 0.0)
+    ph = support_phase_masks(ts, 0.0)
     single, seg = ph["single"]
     assert list(np.flatnonzero(single)) == [2, 3, 5, 6, 8]
     assert len(np.unique(seg[single])) == 3  # three separate single-support stretches
@@ -88,12 +84,11 @@ def test_rising_edges_and_support_phases():
 def test_dither_signal_ramp_and_amplitudes():
     """0 before the start, the full multisine after the 0.1 s ramp: its phasors are the stated
     amplitudes (10 um below 20 Hz, 2 um from 20 Hz)."""
-    mod = _module()
     t = np.arange(2000) * DT
-    r = mod.dither_signal(t, mod.FREQS_HZ, 2e-6, 10e-6, 0.5)
+    r = dither_signal(t, FREQS_HZ, 2e-6, 10e-6, 0.5)
     assert np.all(r[t <= 0.5] == 0.0)
-    amp = np.abs(mod.fit_sinusoids(r, t, mod.FREQS_HZ, t >= 0.6))
-    expected = np.where(mod.FREQS_HZ < 20.0, 10e-6, 2e-6)
+    amp = np.abs(fit_sinusoids(r, t, FREQS_HZ, t >= 0.6))
+    expected = np.where(FREQS_HZ < 20.0, 10e-6, 2e-6)
     assert np.max(np.abs(amp - expected)) < 1e-12
 
 
@@ -101,48 +96,44 @@ def test_one_sample_jumps_and_running_median_remove_a_rattle():
     """A smooth 50 mm bump with a 3-sample, 40 mm rattle on it: the jumps are found where the
     rattle switches, and the 11-sample running median peaks at the bump (within 0.5 mm), not at
     bump + rattle."""
-    mod = _module()
     t = np.arange(400) * DT
     smooth = 0.05 * np.exp(-((t - 0.2) / 0.05) ** 2)
     z = smooth.copy()
     z[198:201] += 0.04
-    assert list(mod.one_sample_jumps(z)) == [198, 201]
+    assert list(one_sample_jumps(z)) == [198, 201]
     assert abs(np.max(z) - 0.09) < 1e-3
-    assert abs(np.max(mod.running_median(z)) - 0.05) < 5e-4
+    assert abs(np.max(running_median(z)) - 0.05) < 5e-4
 
 
 def test_rectangle_predicted_from_a_step_response_of_a_linear_system():
     """On a linear discrete system (a lightly damped 5.6 Hz mode, 1 ms) the response to an 80 N,
     0.1 s rectangle over the pushed samples equals 80 x the unit step response (1e-12), and
     rms_split splits its RMS into the first 10 samples and the rest consistently."""
-    mod = _module()
     w, zeta = 2 * np.pi * 5.6, 0.2
     sys_d = signal.cont2discrete(([w * w * 1e-5], [1.0, 2 * zeta * w, w * w]), DT)
     b, a = np.ravel(sys_d[0]), sys_d[1]
     n = 400
     step = signal.lfilter(b, a, np.ones(n))
     rect = signal.lfilter(b, a, np.where(np.arange(n) < 100, 80.0, 0.0))
-    pred = mod.predict_rectangle(step, 80.0, 100)
+    pred = predict_rectangle(step, 80.0, 100)
     assert np.max(np.abs(pred - rect[:100])) < 1e-12
     # with the falling edge: the whole response, after the push too
-    assert np.max(np.abs(mod.predict_rectangle(step, 80.0, 100, 400) - rect)) < 1e-12
-    total, onset, rest = mod.rms_split(pred, 10)
+    assert np.max(np.abs(predict_rectangle(step, 80.0, 100, 400) - rect)) < 1e-12
+    total, onset, rest = rms_split(pred, 10)
     assert abs(total ** 2 - (10 * onset ** 2 + 90 * rest ** 2) / 100) < 1e-15
 
 
 def test_command_cycle_counts_a_period_two_alternation():
     """A command doubling and alternating each sample (an unstable loop at the Nyquist rate) then
     held at +-140 mm by a clamp is all alternation; a smooth ramp is none."""
-    mod = _module()
     u = np.clip(0.001 * (-2.0) ** np.arange(40), -0.14, 0.14)
-    assert mod.command_cycle(u[8:]) == 1.0
-    assert mod.command_cycle(np.linspace(0.0, 0.1, 50)) == 0.0
+    assert command_cycle(u[8:]) == 1.0
+    assert command_cycle(np.linspace(0.0, 0.1, 50)) == 0.0
 
 
 def test_stance_creep_measures_the_loaded_sole_motion_and_friction_ratio():
     """One left stance: loaded (300 N, tangential 30 N) from sample 10 to 89 while the sole slides
     0.5 mm in x; unloaded before and after. Creep 0.5 mm, ratio 0.1; the right foot never loads."""
-    mod = _module()
     n = 120
     contact = np.zeros(n, dtype=bool)
     contact[5:95] = True
@@ -152,7 +143,7 @@ def test_stance_creep_measures_the_loaded_sole_motion_and_friction_ratio():
     sole[10:90, 0] = np.linspace(0.0, 5e-4, 80)
     ts = {"time_s": np.arange(n) * DT, "contact_left": contact, "contact_right": np.zeros(n, dtype=bool),
           "sole_left_m": sole, "sole_right_m": np.zeros((n, 3)), "force_left_n": force, "force_right_n": np.zeros((n, 3))}
-    rows = mod.stance_creep(ts)
+    rows = stance_creep(ts)
     assert len(rows) == 1 and rows[0]["side"] == "left"
     assert abs(rows[0]["creep_mm"] - 0.5) < 1e-12 and abs(rows[0]["max_ratio"] - 0.1) < 1e-12
     assert abs(rows[0]["touchdown_s"] - 0.005) < 1e-12
@@ -166,7 +157,6 @@ def test_com_split_separates_the_feet_on_the_floor_from_the_joints():
 
     from wholebody.body.model import load_robot_model
 
-    mod = _module()
     model = load_robot_model("talos")
     q0 = model.half_sitting.copy()
     moved = q0.copy()
@@ -178,14 +168,14 @@ def test_com_split_separates_the_feet_on_the_floor_from_the_joints():
     bent[j] += 0.2
     for q1, feet_only in ((moved, True), (turned, True), (bent, False)):
         qs = np.stack([q0, q1])
-        r = mod.com_split(model, qs, 0, 1)
+        r = com_split(model, qs, 0, 1)
         np.testing.assert_allclose(r["contact"] + r["joints"], r["total"], atol=1e-12)
         share = r["contact"] if feet_only else r["joints"]
         other = r["joints"] if feet_only else r["contact"]
         np.testing.assert_allclose(share, r["total"], atol=1e-12)
         np.testing.assert_allclose(other, 0.0, atol=1e-12)
         assert np.linalg.norm(r["total"]) > 2e-4
-    np.testing.assert_allclose(mod.com_split(model, np.stack([q0, moved]), 0, 1)["contact"], [0.002, -0.001, 0.0], atol=1e-12)
+    np.testing.assert_allclose(com_split(model, np.stack([q0, moved]), 0, 1)["contact"], [0.002, -0.001, 0.0], atol=1e-12)
 
 
 def _creeping_feet(c_m_per_s_n: float, n: int = 1500):
@@ -212,18 +202,17 @@ def test_creep_law_fit_recovers_a_viscous_creep_and_predicts_each_stance():
     """Soles moved by v = c F_t with c = -2e-5 m/s/N: the fit recovers c to 1e-9 (relative), the
     prediction equals the measured motion of each stance above 200 N to 1e-9 mm, and the right
     foot's 100 N slide (below 200 N) is left out of both."""
-    mod = _module()
     c = -2e-5
     ts = _creeping_feet(c)
-    assert abs(mod.creep_law_fit(ts) / c - 1.0) < 1e-9
-    rows = mod.creep_law_predict(ts, c)
+    assert abs(creep_law_fit(ts) / c - 1.0) < 1e-9
+    rows = creep_law_predict(ts, c)
     assert [(r["side"], round(r["start_s"], 3), round(r["end_s"], 3)) for r in rows] == [("left", 0.02, 1.499), ("right", 0.52, 1.199)]
     for r in rows:
         assert abs(r["measured_mm"] - r["predicted_mm"]) < 1e-9
         np.testing.assert_allclose(r["measured_end_mm"], r["predicted_end_mm"], atol=1e-9)
     right = rows[1]
     np.testing.assert_allclose(right["measured_end_mm"], 1e3 * c * np.array([120.0, -90.0]) * 0.679, rtol=1e-9)
-    assert abs(mod.creep_law_predict(ts, 0.5 * c)[1]["predicted_mm"] - 0.5 * right["measured_mm"]) < 1e-9
+    assert abs(creep_law_predict(ts, 0.5 * c)[1]["predicted_mm"] - 0.5 * right["measured_mm"]) < 1e-9
 
 
 def test_loaded_intervals_place_the_slip_and_the_peak_ratio():
@@ -231,11 +220,10 @@ def test_loaded_intervals_place_the_slip_and_the_peak_ratio():
     the 2 mm landing slide (reached below 200 N: 2 mm; the creep above 200 N: the law's motion,
     back toward the start), its peak ratio 0.6 at its first sample (60 / 100 N), 0 ms from a planned touchdown
     there; the largest ratio above 200 N is 150 / 900."""
-    mod = _module()
     c = -2e-5
     ts = _creeping_feet(c)
     planned = {"left": np.ones(1500, dtype=bool), "right": np.arange(1500) >= 400}
-    rows = mod.loaded_intervals(ts, 1000.0, planned)
+    rows = loaded_intervals(ts, 1000.0, planned)
     right = [r for r in rows if r["side"] == "right"]
     assert len(right) == 1
     r = right[0]
@@ -253,13 +241,12 @@ def test_loaded_intervals_place_the_slip_and_the_peak_ratio():
 
 def test_rms_by_load_splits_the_error_by_the_foot_load():
     """Error 1 mm where the foot carries 100 N, 0.1 mm at 500 N, masked samples ignored."""
-    mod = _module()
     err = np.array([1e-3, -1e-3, 1e-4, -1e-4, 5.0])
     load = np.array([100.0, 150.0, 500.0, 200.0, 0.0])
-    r = mod.rms_by_load(err, load, np.array([True, True, True, True, False]))
+    r = rms_by_load(err, load, np.array([True, True, True, True, False]))
     assert r["below"][0] == 2 and abs(r["below"][1] - 1e-3) < 1e-15
     assert r["above"][0] == 2 and abs(r["above"][1] - 1e-4) < 1e-15
-    assert np.isnan(mod.rms_by_load(err, load, np.zeros(5, dtype=bool))["below"][1])
+    assert np.isnan(rms_by_load(err, load, np.zeros(5, dtype=bool))["below"][1])
 
 
 def test_law_terms_add_up_to_the_tracking_law():
@@ -268,11 +255,10 @@ def test_law_terms_add_up_to_the_tracking_law():
     from wholebody.body.model import load_robot_model
     from wholebody.control.robust import design_gains
 
-    mod = _module()
     law = design_gains("robust", load_robot_model("talos").robot_params()).law
     rng = np.random.default_rng(3)
     c, cd, r, rd, mu = rng.normal(0.0, 0.01, (5, 50))
-    pos, vel = mod.law_terms(law.K_y, c, cd, r, rd)
+    pos, vel = law_terms(law.K_y, c, cd, r, rd)
     for k in range(50):
         u = law.zmp_command(np.array([0.0, mu[k]]), np.array([[0.0, 0.0], [r[k], rd[k]]]), np.array([[0.0, 0.0], [c[k], cd[k]]]))
         assert abs(u[1] - mu[k] - (pos[k] + vel[k])) < 1e-15
@@ -285,11 +271,25 @@ def test_box_creep_inside_and_outside_the_cone():
     than 0.05 mm in 0.5 s and noslip cuts that at least 10 x; at 1.2 x its weight (outside the
     cone, friction 1) it slides, its displacement within 10 % of (0.2 g) t^2 / 2; a 1 kg box pressed
     to the same normal load creeps more than 10 x the 45 kg one."""
-    mod = _module()
-    inside = mod.box_creep(0.13)
+    inside = box_creep(0.13)
     assert 0.0 < inside < 5e-5
-    assert abs(mod.box_creep(0.13, noslip=10)) < 0.1 * inside
-    sliding = mod.box_creep(1.2)
+    assert abs(box_creep(0.13, noslip=10)) < 0.1 * inside
+    sliding = box_creep(1.2)
     assert abs(sliding / (0.5 * 0.2 * 9.81 * 0.5 ** 2) - 1.0) < 0.1
-    light = mod.box_creep(0.13, mass_kg=1.0, normal_n=45.0 * 9.81)
+    light = box_creep(0.13, mass_kg=1.0, normal_n=45.0 * 9.81)
     assert light > 10.0 * inside  # the same loads on a light body: MuJoCo's softness scales with 1 / mass
+
+
+def test_the_script_dispatches_to_its_modes():
+    """scripts/plant_response.py is a thin dispatcher over scripts/engine_gaps/: its imports resolve
+    (every mode's module loads) and its help lists the modes."""
+    import subprocess
+    import sys
+    from pathlib import Path
+
+    script = Path(__file__).resolve().parent.parent / "scripts" / "plant_response.py"
+    out = subprocess.run([sys.executable, str(script), "--help"], capture_output=True, text=True, timeout=60)
+    assert out.returncode == 0, out.stderr
+    for flag in ("--push-timing", "--walk-events", "--dither", "--step-prediction", "--rigid-com", "--creep-servo",
+                 "--contact-ratios", "--walk-margin", "--unload-split", "--survival-scan", "--inside-check"):
+        assert flag in out.stdout

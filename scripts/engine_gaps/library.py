@@ -1,0 +1,54 @@
+"""The scenario library and the runs the modes share: the walks, standing, a constant force step."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import numpy as np
+
+
+LIBRARY = Path(__file__).resolve().parent.parent / "scenarios"
+
+WALKS = {"0 ms": "walk_8_steps_lateral_push", "3 ms": "realism/oracle_3ms_walk_8_steps_lateral_push",
+         "nominal 3 ms": "realism/nominal_3ms_walk_8_steps_lateral_push"}
+"""The walk with the lateral push, undelayed and with 3 ms of oracle sensing delay (docs/realism.md)."""
+
+WALK = "walk_8_steps_lateral_push"
+
+STAND = """
+robot: talos
+controller: {controller}
+engine: {engine}
+duration_s: {duration_s}
+gait: {{type: stand}}
+"""
+
+
+def force_step_run(engine: str, axis: int, force_n: float, start_s: float = 1.0, duration_s: float = 1.5,
+                   sim_overrides: dict | None = None, controller: str = "robust") -> dict:
+    """Standing (``controller``, :data:`STAND`), a constant force ``force_n`` on ``axis`` from ``start_s`` on,
+    applied at the measured CoM on the base link as the runner applies a push (0: the baseline).
+    Returns the timeseries."""
+    from dataclasses import replace
+
+    from wholebody.scenario.loader import load_scenario_text
+    from wholebody.scenario.runner import TalosRun
+    from wholebody.sim.engines import default_settings
+
+    settings = replace(default_settings(engine, 0.001), **sim_overrides) if sim_overrides else None
+    run = TalosRun(load_scenario_text(STAND.format(engine=engine, duration_s=duration_s, controller=controller)),
+                   sim_settings=settings)
+    backend = run.backend
+    step = backend.step
+    f = np.zeros(3)
+    f[axis] = force_n
+    n = [0]
+
+    def pushed_step():
+        if force_n != 0.0 and n[0] * run.dt >= start_s - 1e-9:
+            backend.apply_force(f, run._com_prev, None)
+        n[0] += 1
+        step()
+
+    backend.step = pushed_step
+    return run.run_to_end().timeseries

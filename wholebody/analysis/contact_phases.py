@@ -1,0 +1,25 @@
+"""Contact events and support phases from a run's recorded contact flags (``contact_left``,
+``contact_right``): touchdowns and single / double support masks."""
+
+from __future__ import annotations
+
+import numpy as np
+
+
+def rising_edges(flag: np.ndarray) -> np.ndarray:
+    """Sample indices where a boolean series turns True (a touchdown in a contact flag)."""
+    f = np.asarray(flag, dtype=bool)
+    return np.flatnonzero(f[1:] & ~f[:-1]) + 1
+
+
+def support_phase_masks(ts: dict, start_s: float) -> dict:
+    """Masks (and segment labels) of the samples after ``start_s``: 'single' (one foot in
+    contact), 'double' (both), 'all'; each contiguous stretch of a phase is one segment."""
+    t = ts["time_s"]
+    cl, cr = ts["contact_left"].astype(bool), ts["contact_right"].astype(bool)
+    late = t >= start_s
+    out = {}
+    for name, m in (("single", late & (cl ^ cr)), ("double", late & cl & cr), ("all", late)):
+        seg = np.cumsum(np.concatenate(([0], (m[1:] != m[:-1]).astype(int))))
+        out[name] = (m, seg)
+    return out
