@@ -1,6 +1,7 @@
-# Issue 12 target with the opt-in push-force lead (docs/realism.md "The 3 ms rectangle"): commanded vs
-# measured ZMP during a 100 N, 0.1 s x rectangle at the CoM (<= 3 mm RMS), nominal profile, 3 ms of delay.
-# PyBullet: 2.93 mm (without the lead, nominal_3ms_rectangle_x.yaml: 3.90 mm).
+# Issue 12 target with the push-force lead given explicitly (docs/realism.md "The 3 ms rectangle"): commanded
+# vs measured ZMP during a 100 N, 0.1 s x rectangle at the CoM (<= 3 mm RMS), nominal profile, 3 ms of delay.
+# PyBullet: 2.93 mm, the same as nominal_3ms_rectangle_x.yaml (the lead is PyBullet's default standing push
+# setting at 3 ms since "The 3 ms rectangle by default"; with push_schedule: false and no lead: 3.90 mm).
 robot: talos
 controller: robust
 duration_s: 1.5
