@@ -457,3 +457,201 @@ def test_controller_reference_rows_as_floats_equal_the_array_rows():
             assert zmp[k] == ref.zmp_m[k].tolist()
     finally:
         run.close()
+
+
+def _python_contact_wrenches(b):
+    """foot_contact_wrenches on the Python code (the compiled sums switched off)."""
+    compiled, b._compiled = b._compiled, None
+    try:
+        return b.foot_contact_wrenches()
+    finally:
+        b._compiled = compiled
+
+
+def _python_ankle_wrench(b, side):
+    """ankle_floor_wrench on the Python floats (the compiled wrench switched off)."""
+    compiled, b._ft_compiled = b._ft_compiled, None
+    try:
+        return b.ankle_floor_wrench(side)
+    finally:
+        b._ft_compiled = compiled
+
+
+@pytest.mark.parametrize("foot_inertia", [True, False])
+def test_compiled_contact_sums_and_ankle_wrench_equal_the_python_code(foot_inertia):
+    """The compiled per-foot contact sums and ankle F/T wrench (wholebody/sim/_mujoco_readout.pyx,
+    built by setup.py) give the Python code's numbers (==) while the contacts change: standing,
+    a push rolling the feet, one side unloading, the robot in the air."""
+    from dataclasses import replace
+
+    pytest.importorskip("mujoco")
+    from wholebody.body.model import load_robot_model
+    from wholebody.sim.engines import default_settings
+    from wholebody.sim.mujoco_backend import MuJoCoBackend, _compiled_readout
+
+    if _compiled_readout() is None:
+        pytest.skip("the compiled readout is not built (pip install -e . or python setup.py build_ext --inplace)")
+    model = load_robot_model("talos")
+    settings = replace(default_settings("mujoco", 1e-3), ft_foot_inertia=foot_inertia)
+    b = MuJoCoBackend(model, model.half_sitting, settings)
+    assert b._compiled is not None and b._ft_compiled is not None
+    counts = set()
+    for k in range(400):
+        if 100 <= k < 250:  # a lateral push at the base: the feet roll, one side unloads
+            b.apply_force(np.array([20.0, -160.0, 0.0]), b.d.xipos[b.root_body])
+        b.step()
+        got, ref = b.foot_contact_wrenches(), _python_contact_wrenches(b)
+        assert got == ref or all(  # NaN (no contact on a side) compares unequal: compare the rest
+            g[0] == r[0] and g[3] == r[3] and (math.isnan(g[1]) and math.isnan(r[1]) or g[1:3] == r[1:3])
+            for g, r in zip(got.values(), ref.values()))
+        for side in ("left", "right"):
+            assert b.ankle_floor_wrench(side) == _python_ankle_wrench(b, side)
+        counts.add(int(b.d.ncon))
+    assert len(counts) >= 2  # the number of contacts changed during the run
+    q = model.half_sitting.copy()
+    q[2] += 0.5  # in the air: no contact at all
+    b.reset_configuration(q)
+    b.step()
+    assert b.d.ncon == 0 and b.foot_contact_wrenches() == b.foot_contact_wrenches()  # no NaN sums
+    assert b.foot_contact_wrenches()["left"][0] == 0.0 and math.isnan(b.foot_contact_wrenches()["left"][1])
+
+
+def test_a_stale_compiled_readout_is_not_used(monkeypatch):
+    """An extension built from another version of the .pyx is ignored (the Python code runs)."""
+    import sys
+    import types
+
+    from wholebody.sim import mujoco_backend
+
+    stale = types.SimpleNamespace(KERNEL_VERSION=mujoco_backend.KERNEL_VERSION - 1)
+    monkeypatch.setitem(sys.modules, "wholebody.sim._mujoco_readout", stale)
+    assert mujoco_backend._compiled_readout() is None
+    monkeypatch.setitem(sys.modules, "wholebody.sim._mujoco_readout", types.SimpleNamespace(
+        KERNEL_VERSION=mujoco_backend.KERNEL_VERSION, foot_contact_sums=None))
+    assert mujoco_backend._compiled_readout() is not None
+
+
+def _ik_pair(model, q0):
+    """A WholeBodyIK and a reference one whose every step is PlaCo's solve(True) with the joint
+    limits in the QP (the code before the check-then-resolve path). A subclass, not a closure on
+    the instance: no reference cycle keeps an IK (and its PlaCo wrapper) alive after the test
+    (tests/test_ik_reuse.py counts on wrappers released at once)."""
+    from wholebody.body.ik import WholeBodyIK
+
+    class WithLimits(WholeBodyIK):
+        def _solve_step(self) -> None:
+            self.solver.enable_joint_limits(True)
+            self.solver.solve(True)
+
+    return WholeBodyIK(model, q0), WithLimits(model, q0)
+
+
+def _grippers_inside(model, q0, rad):
+    """q0 with both grippers ``rad`` inside their upper limit (0 rad, where they rest)."""
+    q = np.array(q0)
+    for side in ("left", "right"):
+        q[model.q_index[f"gripper_{side}_joint"]] = -rad
+    return q
+
+
+@pytest.mark.parametrize("tests", ["as built", "numpy"])
+def test_ik_without_active_limits_equals_the_solve_with_limits(tests, monkeypatch):
+    from wholebody.body import ik as ik_module
+    from wholebody.body.model import load_robot_model
+
+    if tests == "numpy":
+        monkeypatch.setattr(ik_module, "_limit_tests", lambda: (ik_module._joints_clear_numpy, ik_module._step_clear_numpy))
+
+    model = load_robot_model()
+    q0 = _grippers_inside(model, model.half_sitting, 0.01)
+    ik, ref = _ik_pair(model, q0)
+    soles = {s: model.sole_pose(q0, s) for s in ("left", "right")}
+    com0 = model.com(q0)
+    for k in range(60):  # a CoM target swinging 3 cm sideways and 1 cm down
+        target = com0 + np.array([0.01 * math.sin(0.1 * k), 0.03 * math.sin(0.2 * k), -0.01 * k / 60])
+        for x in (ik, ref):
+            x.set_targets(com_in_world_m=target, left_sole_in_world=soles["left"],
+                          right_sole_in_world=soles["right"], trunk_rotation_in_world=np.eye(3))
+        assert np.array_equal(ik.solve(1), ref.solve(1))
+    assert ik.limit_solves == 0  # every step took the path without the limits
+
+
+@pytest.mark.parametrize("tests", ["as built", "numpy"])
+def test_ik_with_a_violated_limit_solves_again_with_the_limits(tests, monkeypatch):
+    from wholebody.body import ik as ik_module
+    from wholebody.body.model import load_robot_model
+
+    if tests == "numpy":
+        monkeypatch.setattr(ik_module, "_limit_tests", lambda: (ik_module._joints_clear_numpy, ik_module._step_clear_numpy))
+
+    model = load_robot_model()
+    q0 = _grippers_inside(model, model.half_sitting, 1e-3)
+    ik, ref = _ik_pair(model, q0)
+    # a posture target beyond the gripper's upper limit: the limit cuts the step
+    name = "gripper_left_joint"
+    j = ik.robot.get_joint_offset(name)
+    upper = float(ik.robot.model.upperPositionLimit[j])
+    for x in (ik, ref):
+        x.posture_task.set_joints({**model.joints_to_dict(q0), name: upper + 0.5})
+        x.posture_task.configure("posture", "soft", 1.0)
+    for _ in range(20):
+        q, q_ref = ik.solve(1), ref.solve(1)
+        assert np.array_equal(q, q_ref)
+        assert q[j] <= upper + 1e-12  # the active constraint holds to rounding
+    # the first step, from inside, went without the limits, violated and was solved again; the
+    # gripper then sat at its limit, and the next steps were solved with the limits at once
+    assert (ik.limit_resolves, ik.limit_solves) == (1, 20)
+    # and the same posture target without the limit does cross it (the test can fail)
+    ik.solver.solve(True)
+    assert float(ik.robot.state.q[j]) > upper
+
+
+def test_half_sitting_equals_the_solve_with_limits(monkeypatch):
+    from wholebody.body import ik as ik_module
+    from wholebody.body.model import load_robot_model
+
+    model = load_robot_model()
+    q = ik_module.half_sitting_configuration(model)
+
+    def step_with_limits(self):
+        self.solver.enable_joint_limits(True)
+        try:
+            self.solver.solve(True)
+        finally:
+            self.solver.enable_joint_limits(False)
+    monkeypatch.setattr(ik_module.WholeBodyIK, "_solve_step", step_with_limits)
+    assert np.array_equal(q, ik_module.half_sitting_configuration(model))
+
+
+def test_compiled_joint_limit_tests_equal_the_numpy_ones():
+    """wholebody/body/_joint_limits.pyx answers as the numpy tests of wholebody.body.ik, on random
+    configurations and steps near, at and across the limits, with NaN."""
+    from wholebody.body import ik as ik_module
+
+    compiled = ik_module._limit_tests()
+    if compiled[0] is ik_module._joints_clear_numpy:
+        pytest.skip("the compiled joint-limit tests are not built (pip install -e . or python setup.py build_ext --inplace)")
+    joints_clear, step_clear = compiled
+    rng = np.random.default_rng(3)
+    n = 32
+    lower, upper = -rng.uniform(0.5, 2.0, n), rng.uniform(0.5, 2.0, n)
+    upper[5] = 0.0  # a gripper-like limit at 0
+    answers = set()
+    for trial in range(2000):
+        q = rng.normal(size=n + 7)
+        q[7:] = rng.uniform(lower - 0.01, upper + 0.01)
+        if trial % 3 == 0:  # joints exactly at, or within rounding of, a limit
+            j = rng.integers(n)
+            q[7 + j] = (upper if trial % 2 else lower)[j] + rng.choice([0.0, 1e-13, -1e-13, 1e-11])
+        dq = rng.normal(scale=10.0 ** rng.uniform(-14, -1), size=n + 6)
+        if trial % 50 == 0:
+            dq[6 + rng.integers(n)] = np.nan
+        for margin in (0.0, 1e-12):
+            a = joints_clear(q, upper, lower, margin)
+            assert a == ik_module._joints_clear_numpy(q, upper, lower, margin)
+            b = step_clear(q, dq, upper, lower, margin)
+            assert b == ik_module._step_clear_numpy(q, dq, upper, lower, margin)
+            answers.add((a, b))
+    assert answers == {(True, True), (True, False), (False, True), (False, False)}
+    with pytest.raises(ValueError):
+        joints_clear(np.zeros(n + 6), upper, lower, 0.0)

@@ -34,6 +34,21 @@ from .mujoco_model import SIDES, MuJoCoSettings, _mujoco, build_talos_spec
 if TYPE_CHECKING:
     from ..body.model import RobotModel
 
+KERNEL_VERSION = 2
+"""The version of :mod:`wholebody.sim._mujoco_readout` this code was written for."""
+
+
+def _compiled_readout() -> Any:
+    """The compiled contact sums (setup.py builds them), or None: not built, or built from an
+    older source (then the Python code runs; the numbers are the same)."""
+    import importlib
+
+    try:
+        _mujoco_readout = importlib.import_module(f"{__package__}._mujoco_readout")
+    except ImportError:
+        return None
+    return _mujoco_readout if getattr(_mujoco_readout, "KERNEL_VERSION", None) == KERNEL_VERSION else None
+
 
 class MuJoCoBackend:
     """One MuJoCo model + data holding the robot on a floor.
@@ -55,7 +70,6 @@ class MuJoCoBackend:
         self._compile()
         self._pushed: set[int] = set()
         self._wrench = np.zeros(6)
-        self._acc = np.zeros(6)
         self._target = np.zeros(self.m.nu)
         self._integral = np.zeros(self.m.nu)
         s = self.settings
@@ -100,6 +114,10 @@ class MuJoCoBackend:
         self._torque_adr = {s: m.sensor_adr[mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_SENSOR, f"{s}_ankle_torque")]
                             for s in SIDES}
         self._foot_mass = {s: float(m.body_subtreemass[self.foot_body[s]]) for s in SIDES}
+        # per geom: -1 not a foot, 0 left, 1 right (the compiled contact sums' lookup)
+        self._side_code = np.full(m.ngeom, -1, dtype=np.int32)
+        for g, s in self._foot_side_of_geom.items():
+            self._side_code[g] = SIDES.index(s)
         self._cache_views()
 
     def _cache_views(self) -> None:
@@ -123,8 +141,15 @@ class MuJoCoBackend:
         self._q_take = np.concatenate([[0, 1, 2, 4, 5, 6, 3], self.mj_q_indices]) if whole else None
         self._v_take = np.concatenate([[3, 4, 5], self.mj_v_indices]) if whole else None
         self._contact_force = mujoco.mj_contactForce
+        self._compiled = _compiled_readout()
+        con = d.contact  # the compiled code takes int32 contact indices and float64 data (mjtNum)
+        if self._compiled is not None and not (
+                con.geom.dtype == con.dim.dtype == con.efc_address.dtype == np.int32
+                and con.frame.dtype == con.pos.dtype == d.efc_force.dtype == d.sensordata.dtype == np.float64):
+            self._compiled = None
         self._obj_body = int(mujoco.mjtObj.mjOBJ_BODY)
         self._elliptic = int(m.opt.cone) == int(mujoco.mjtCone.mjCONE_ELLIPTIC)
+        self._acc = np.zeros(6)  # mj_objectAcceleration's output (angular, linear)
         self._ft: dict[str, tuple] = {}
         for side in SIDES:
             site, body = self._site[side], self.foot_body[side]
@@ -135,12 +160,32 @@ class MuJoCoBackend:
         self._inertia = {s: tuple(float(v) for v in m.body_inertia[self.foot_body[s]]) for s in SIDES}
         self._ft_sensor = {s: (d.sensordata[self._force_adr[s]:self._force_adr[s] + 6]
                                if self._torque_adr[s] == self._force_adr[s] + 3 else None) for s in SIDES}
+        # the compiled ankle wrench holds the same views (and self._acc, filled before each call)
+        self._ft_compiled = None
+        if self._compiled is not None:
+            st = self.settings
+            self._ft_compiled = {s: self._compiled.AnkleWrench(
+                R, force_s, torque_s, site_pos, Ri, self._inertia[s], w, com, self._acc, mass,
+                st.gravity_mps2, st.ft_foot_inertia).wrench
+                for s, (R, force_s, torque_s, site_pos, body, mass, Ri, _, w, com) in self._ft.items()}
 
     @property
     def actuator_lag_s(self) -> float:
         """Ramp-following lag of the servos tau = kp e - kv qd: e = (kv / kp) qd, i.e. the
         configured time constant (issue 12's actuator lead uses it); PyBullet's value by default."""
         return float(self.settings.servo_time_constant_s)
+
+    @property
+    def standing_push_settings(self) -> dict:
+        """The delay schedule's standing push settings on this engine, per delay in samples
+        (:class:`~wholebody.control.delay_schedule.StandingPushSettings`; docs/realism.md "The 3 ms
+        rectangle by default"). 3 ms: the x momentum observer through two 50 Hz stages (less of the
+        differenced velocity's noise; margins as without it); no push-force lead (the push reaches
+        this engine's ZMP a sample late, the observer's inverse is unstable on its constants); no y
+        setting (a y servo of 4 brings the y rectangle to 3.0-3.4 mm but costs the delay margin)."""
+        from ..control.delay_schedule import StandingPushSettings
+
+        return {3: StandingPushSettings(k_zmp=(4.0, 0.0), observer_order=(2, 1), observer_cutoff_hz=(50.0, None))}
 
     def add_payload(self, link: str, mass_kg: float, offset_in_link_m: Sequence[float]) -> None:
         """Fix a point mass ``mass_kg`` (the inertia of a 5 cm sphere, no collision, as on
@@ -310,7 +355,15 @@ class MuJoCoBackend:
         """Per side :func:`~wholebody.sim.zmp.foot_contact_wrench` of :meth:`foot_contacts`
         (normal force, CoP x, y, total force on the foot in the world), in one pass over the
         contacts without building the point lists: the same float operations in the same order
-        (``tests/test_hot_path.py`` checks ``==``)."""
+        (``tests/test_hot_path.py`` checks ``==``); with elliptic cones, the compiled sums of
+        :mod:`wholebody.sim._mujoco_readout` when they are built (the same operations: ``==``)."""
+        if self._compiled is not None and self._elliptic:
+            d = self.d
+            con = d.contact
+            sums = self._compiled.foot_contact_sums(con.geom, con.frame, con.pos, con.dim, con.efc_address,
+                                                    d.efc_force, self._side_code, self.floor_geom)
+            if sums is not None:
+                return _wrenches_of_sums(*sums)
         lz = lsx = lsy = lfx = lfy = lfz = 0.0
         rz = rsx = rsy = rfx = rfy = rfz = 0.0
         for side, x, y, _, fn, fx, fy, fz in self._foot_contact_rows():
@@ -361,7 +414,12 @@ class MuJoCoBackend:
         (a_c = alpha = omega = 0), as on PyBullet. ``sole_rows`` is unused."""
         # hot path (twice a step), on Python floats: the 3x3 products summed left to right (numpy's
         # BLAS products may fuse or reorder them: the results differ from the array code in the
-        # last bits, <= 1e-12 N / N m, tests/test_hot_path.py); the F/T ZMP is recorded, never fed back
+        # last bits, <= 1e-12 N / N m, tests/test_hot_path.py); the F/T ZMP is recorded, never fed back.
+        # Compiled (wholebody/sim/_mujoco_readout.pyx) when built: the same operations (==)
+        if self._ft_compiled is not None:
+            if self.settings.ft_foot_inertia:
+                self._object_acceleration(self.m, self.d, self._obj_body, self._ft[side][4], self._acc, 0)
+            return self._ft_compiled[side]()
         R, force_s, torque_s, site_pos, body, mass, Ri, inertia_col, w, com = self._ft[side]
         (a00, a01, a02), (a10, a11, a12), (a20, a21, a22) = R.tolist()
         wrench_s = self._ft_sensor[side]
@@ -423,6 +481,14 @@ class MuJoCoBackend:
 
     def close(self) -> None:
         """Nothing to release (kept for the backend interface)."""
+
+
+def _wrenches_of_sums(lz: float, lsx: float, lsy: float, lfx: float, lfy: float, lfz: float,
+                      rz: float, rsx: float, rsy: float, rfx: float, rfy: float, rfz: float) -> dict:
+    """:meth:`MuJoCoBackend.foot_contact_wrenches`' result from the compiled per-foot sums."""
+    nan = math.nan
+    return {"left": (0.0, nan, nan, (lfx, lfy, lfz)) if lz <= 0.0 else (lz, lsx / lz, lsy / lz, (lfx, lfy, lfz)),
+            "right": (0.0, nan, nan, (rfx, rfy, rfz)) if rz <= 0.0 else (rz, rsx / rz, rsy / rz, (rfx, rfy, rfz))}
 
 
 def _cross(a0: float, a1: float, a2: float, b0: float, b1: float, b2: float) -> tuple[float, float, float]:
