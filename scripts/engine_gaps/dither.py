@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from engine_gaps.library import LIBRARY, STAND, WALK
+from engine_gaps.library import LIBRARY, STAND, WALK, sim_settings
 from wholebody.analysis.frequency_response import frequency_response
 from wholebody.analysis.contact_phases import support_phase_masks
 from wholebody.analysis.multisine import FREQS_HZ, dither_signal
@@ -22,7 +22,6 @@ def dithered_run(engine: str, where: str, axis: int, dither, walk: bool, duratio
     from wholebody.scenario.loader import load_scenario, load_scenario_text
     from wholebody.scenario.runner import TalosRun
     from wholebody.scenario.schema import scenario_to_dict, validate_scenario, with_engine
-    from wholebody.sim.engines import default_settings
 
     if walk:
         data = scenario_to_dict(load_scenario(LIBRARY / f"{WALK}.yaml"))
@@ -31,7 +30,7 @@ def dithered_run(engine: str, where: str, axis: int, dither, walk: bool, duratio
         sc = with_engine(validate_scenario(data), engine)
     else:
         sc = load_scenario_text(STAND.format(engine=engine, duration_s=duration_s, controller="robust"))
-    settings = replace(default_settings(engine, 0.001), **sim_overrides) if sim_overrides else None
+    settings = sim_settings(engine, sim_overrides)
     run = TalosRun(sc, sim_settings=settings)
     dt = run.dt
     if dither is not None and where == "com":

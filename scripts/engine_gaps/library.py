@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 from pathlib import Path
+from typing import Any
 
 import numpy as np
 
@@ -24,18 +25,25 @@ gait: {{type: stand}}
 """
 
 
+def sim_settings(engine: str, overrides: dict | None) -> Any:
+    """The engine's default settings at 1 ms with ``overrides`` (fields of its settings dataclass)
+    replaced; None (the runner's defaults) without overrides."""
+    from dataclasses import replace
+
+    from wholebody.sim.engines import default_settings
+
+    return replace(default_settings(engine, 0.001), **overrides) if overrides else None
+
+
 def force_step_run(engine: str, axis: int, force_n: float, start_s: float = 1.0, duration_s: float = 1.5,
                    sim_overrides: dict | None = None, controller: str = "robust") -> dict:
     """Standing (``controller``, :data:`STAND`), a constant force ``force_n`` on ``axis`` from ``start_s`` on,
     applied at the measured CoM on the base link as the runner applies a push (0: the baseline).
     Returns the timeseries."""
-    from dataclasses import replace
-
     from wholebody.scenario.loader import load_scenario_text
     from wholebody.scenario.runner import TalosRun
-    from wholebody.sim.engines import default_settings
 
-    settings = replace(default_settings(engine, 0.001), **sim_overrides) if sim_overrides else None
+    settings = sim_settings(engine, sim_overrides)
     run = TalosRun(load_scenario_text(STAND.format(engine=engine, duration_s=duration_s, controller=controller)),
                    sim_settings=settings)
     backend = run.backend

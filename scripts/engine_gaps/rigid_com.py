@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from engine_gaps.library import LIBRARY, force_step_run
+from engine_gaps.library import LIBRARY, force_step_run, sim_settings
 from wholebody.analysis.com_split import com_split
 from wholebody.analysis.step_response import predict_rectangle
 
@@ -18,15 +18,12 @@ def rigid_com_run(engine: str, force_n: float, sim_overrides: dict | None = None
     max abs(CoM measured - reference)) per axis, its time, the same predicted from a ``force_n``
     step response of the measured CoM (the error before the push plus force x (s(t) - s(t - 0.1 s))),
     and the run's displacement at the peak split into the feet's motion and the joints' (:func:`com_split`)."""
-    from dataclasses import replace
-
     from wholebody.body.model import load_robot_model
     from wholebody.scenario.loader import load_scenario
     from wholebody.scenario.runner import run_scenario
     from wholebody.scenario.schema import scenario_to_dict, validate_scenario, with_engine
-    from wholebody.sim.engines import default_settings
 
-    settings = replace(default_settings(engine, 0.001), **sim_overrides) if sim_overrides else None
+    settings = sim_settings(engine, sim_overrides)
     data = scenario_to_dict(load_scenario(LIBRARY / "compare_controllers.yaml"))
     data["controller"] = "rigid"
     ts = run_scenario(with_engine(validate_scenario(data), engine), sim_settings=settings).timeseries

@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from engine_gaps.library import LIBRARY, WALKS
+from engine_gaps.library import LIBRARY, WALKS, sim_settings
 from wholebody.analysis.foot_load import loaded_intervals
 
 
@@ -13,9 +13,6 @@ def slip_events_table(engines: list[str], scenarios: list[str], variants: dict |
     loaded interval holding the summary's slip and the one holding its friction ratio
     (:func:`loaded_intervals`), beside the summary's figures, and the largest ratio while a foot
     carries more than 200 N."""
-    from dataclasses import replace
-
-    from wholebody.sim.engines import default_settings
     from wholebody.scenario.loader import load_scenario
     from wholebody.scenario.runner import TalosRun
     from wholebody.scenario.schema import with_engine
@@ -27,7 +24,7 @@ def slip_events_table(engines: list[str], scenarios: list[str], variants: dict |
     runs = [(e, "", None) for e in engines] + [("mujoco", f" ({n})", ov) for n, ov in (variants or {}).items()]
     for name in scenarios:
         for engine, vname, ov in runs:
-            settings = replace(default_settings(engine, 0.001), **ov) if ov else None
+            settings = sim_settings(engine, ov)
             run = TalosRun(with_engine(load_scenario(LIBRARY / f"{WALKS.get(name, name)}.yaml"), engine), sim_settings=settings)
             weight_n = float(run.params.mass_kg * run.settings.gravity_mps2)
             result = run.run_to_end()

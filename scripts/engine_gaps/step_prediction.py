@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from engine_gaps.library import LIBRARY, force_step_run
+from engine_gaps.library import LIBRARY, force_step_run, sim_settings
 from wholebody.analysis.step_response import predict_rectangle, rms_split
 
 
@@ -33,9 +33,6 @@ def step_prediction_table(engines: list[str], variants: dict, force_n: float) ->
     from wholebody.scenario.loader import load_scenario
     from wholebody.scenario.runner import run_scenario
     from wholebody.scenario.schema import with_engine
-    from dataclasses import replace
-
-    from wholebody.sim.engines import default_settings
 
     print(f"| scenario | engine | settings | step response per N: e at +1 / +10 / +50 / +99 ms [um/N] | "
           "largest e after the first 5 ms [um/N] (at [ms]) | "
@@ -46,7 +43,7 @@ def step_prediction_table(engines: list[str], variants: dict, force_n: float) ->
         for engine, vname, ov in runs:
             s = unit_step_response(engine, axis, force_n, sim_overrides=ov)
             pred = predict_rectangle(s["e"], amp, 100)
-            settings = replace(default_settings(engine, 0.001), **ov) if ov else None
+            settings = sim_settings(engine, ov)
             ts = run_scenario(with_engine(load_scenario(LIBRARY / f"{name}.yaml"), engine), sim_settings=settings).timeseries
             pushed = np.any(ts["push_force_n"] != 0.0, axis=1)
             e_run = ts["zmp_contacts_m"][pushed, axis] - ts["zmp_cmd_m"][pushed, axis]
