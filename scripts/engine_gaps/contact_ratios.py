@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from engine_gaps.library import LIBRARY, WALK, WALKS
+from engine_gaps.library import WALK, library_scenario
 from wholebody.analysis.box_creep import box_creep
 from wholebody.analysis.creep import heavy_stretches
 
@@ -19,11 +19,9 @@ def contact_ratio_table(scenario: str = WALK, sliding_ratio: float = 0.98) -> No
     (:func:`box_creep`) at the walk's foot-level ratio 0.13 on a standing foot's load, heavy and
     light (MuJoCo's constraint softness scales with the contact body's inverse inertia), with and
     without noslip."""
-    from wholebody.scenario.loader import load_scenario
     from wholebody.scenario.runner import TalosRun
-    from wholebody.scenario.schema import with_engine
 
-    run = TalosRun(with_engine(load_scenario(LIBRARY / f"{WALKS.get(scenario, scenario)}.yaml"), "mujoco"))
+    run = TalosRun(library_scenario(scenario, "mujoco"))
     backend, step, rec = run.backend, run.backend.step, []
 
     def recorded_step():

@@ -4,19 +4,17 @@ from __future__ import annotations
 
 import numpy as np
 
-from engine_gaps.library import LIBRARY, WALK, WALKS, force_step_run
+from engine_gaps.library import WALK, force_step_run, library_scenario, sim_settings
 from wholebody.analysis.creep import creep_law_fit, creep_law_predict, stance_creep
 
 
 def creep_table(engines: list[str], walk: str) -> None:
-    from wholebody.scenario.loader import load_scenario
     from wholebody.scenario.runner import run_scenario
-    from wholebody.scenario.schema import with_engine
 
     print("| engine | per stance (touchdown [s]): sole creep while loaded > 200 N [mm] / largest friction ratio there | summary slip [mm] |")
     print("|---|---|---|")
     for engine in engines:
-        r = run_scenario(with_engine(load_scenario(LIBRARY / f"{WALKS.get(walk, walk)}.yaml"), engine))
+        r = run_scenario(library_scenario(walk, engine))
         rows = stance_creep(r.timeseries)
         cells = ", ".join(f"{x['touchdown_s']:.3f}: {x['creep_mm']:.3f} / {x['max_ratio']:.2f}" for x in rows)
         slip = r.summary["contact"].get("max_slip_m") if isinstance(r.summary.get("contact"), dict) else None
@@ -26,15 +24,13 @@ def creep_table(engines: list[str], walk: str) -> None:
 def creep_law_table(engines: list[str], targets: list[str], fit_on: str = "0 ms") -> None:
     """The creep law fitted on ``fit_on``'s stances per engine, then each target scenario's stances
     predicted by it beside the measured sole motion."""
-    from wholebody.scenario.loader import load_scenario
     from wholebody.scenario.runner import run_scenario
-    from wholebody.scenario.schema import with_engine
 
     print(f"| engine | c fitted on {fit_on} [mm/s per N] | scenario | stance above 200 N (foot, [s]; first 20 ms left out) | "
           "sole motion: measured / law [mm] | end displacement x, y: measured / law [mm] |")
     print("|---|---|---|---|---|---|")
     for engine in engines:
-        run = lambda name: run_scenario(with_engine(load_scenario(LIBRARY / f"{WALKS.get(name, name)}.yaml"), engine)).timeseries  # noqa: E731
+        run = lambda name: run_scenario(library_scenario(name, engine)).timeseries  # noqa: E731
         c = creep_law_fit(run(fit_on))
         for name in targets:
             for r in creep_law_predict(run(name), c):
@@ -50,12 +46,7 @@ def creep_servo_table(kvs: tuple[float, ...] = (100.0, 300.0, 500.0, 1000.0, 200
     without noslip (10), implicitfast, and explicit Euler at kv 100 (explicit Euler falls at the
     default gains); then the undelayed walk's summary slip and its full stances' creep
     (:func:`stance_creep`) per kv."""
-    from dataclasses import replace
-
-    from wholebody.scenario.loader import load_scenario
     from wholebody.scenario.runner import run_scenario
-    from wholebody.scenario.schema import with_engine
-    from wholebody.sim.engines import default_settings
 
     print("| integrator | kv [N m s/rad] (kp = kv / 10 ms) | noslip iterations | standing, 60 N x push: left sole moves in its first 0.5 s [mm] | in the 0.5 s before the push [mm] |")
     print("|---|---|---|---|---|")
@@ -68,8 +59,8 @@ def creep_servo_table(kvs: tuple[float, ...] = (100.0, 300.0, 500.0, 1000.0, 200
     print("| kv [N m s/rad] | walk: summary slip [mm] | full stances: creep above 200 N [mm] | their largest friction ratios |")
     print("|---|---|---|---|")
     for kv in walk_kvs:
-        r = run_scenario(with_engine(load_scenario(LIBRARY / f"{WALK}.yaml"), "mujoco"),
-                         sim_settings=replace(default_settings("mujoco", 0.001), servo_damping_nms=kv))
+        r = run_scenario(library_scenario(WALK, "mujoco"),
+                         sim_settings=sim_settings("mujoco", {"servo_damping_nms": kv}))
         rows = [x for x in stance_creep(r.timeseries) if 1.0 < x["touchdown_s"] < 6.5]
         print(f"| {kv:g} | {1e3 * r.summary['contact']['max_slip_m']:.3f} | {min(x['creep_mm'] for x in rows):.3f}-{max(x['creep_mm'] for x in rows):.3f} | "
               f"{min(x['max_ratio'] for x in rows):.2f}-{max(x['max_ratio'] for x in rows):.2f} |", flush=True)

@@ -3,9 +3,12 @@
 from __future__ import annotations
 
 from pathlib import Path
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
+
+if TYPE_CHECKING:
+    from wholebody.scenario.schema import Scenario
 
 
 LIBRARY = Path(__file__).resolve().parent.parent / "scenarios"
@@ -23,6 +26,15 @@ engine: {engine}
 duration_s: {duration_s}
 gait: {{type: stand}}
 """
+
+
+def library_scenario(name: str, engine: str) -> "Scenario":
+    """The library scenario ``name`` (a key of :data:`WALKS` or a file name under scripts/scenarios
+    without ``.yaml``) on ``engine``."""
+    from wholebody.scenario.loader import load_scenario
+    from wholebody.scenario.schema import with_engine
+
+    return with_engine(load_scenario(LIBRARY / f"{WALKS.get(name, name)}.yaml"), engine)
 
 
 def sim_settings(engine: str, overrides: dict | None) -> Any:

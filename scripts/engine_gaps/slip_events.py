@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from engine_gaps.library import LIBRARY, WALKS, sim_settings
+from engine_gaps.library import library_scenario, sim_settings
 from wholebody.analysis.foot_load import loaded_intervals
 
 
@@ -13,9 +13,7 @@ def slip_events_table(engines: list[str], scenarios: list[str], variants: dict |
     loaded interval holding the summary's slip and the one holding its friction ratio
     (:func:`loaded_intervals`), beside the summary's figures, and the largest ratio while a foot
     carries more than 200 N."""
-    from wholebody.scenario.loader import load_scenario
     from wholebody.scenario.runner import TalosRun
-    from wholebody.scenario.schema import with_engine
 
     print("| scenario | engine | summary slip [mm] / friction ratio | slip: foot, loaded interval [s], at [ms] after its start | "
           "slip reached below 200 N (landing) / creep above 200 N [mm] | peak ratio: foot, loaded interval [s], "
@@ -25,7 +23,7 @@ def slip_events_table(engines: list[str], scenarios: list[str], variants: dict |
     for name in scenarios:
         for engine, vname, ov in runs:
             settings = sim_settings(engine, ov)
-            run = TalosRun(with_engine(load_scenario(LIBRARY / f"{WALKS.get(name, name)}.yaml"), engine), sim_settings=settings)
+            run = TalosRun(library_scenario(name, engine), sim_settings=settings)
             weight_n = float(run.params.mass_kg * run.settings.gravity_mps2)
             result = run.run_to_end()
             planned = getattr(run.controller, "planned_contact", None)

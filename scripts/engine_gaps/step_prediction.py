@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from engine_gaps.library import LIBRARY, force_step_run, sim_settings
+from engine_gaps.library import LIBRARY, force_step_run, library_scenario, sim_settings
 from wholebody.analysis.step_response import predict_rectangle, rms_split
 
 
@@ -30,9 +30,7 @@ RECTANGLES = {"stand_push_x_rectangle": (0, 60.0), "stand_push_y_rectangle": (1,
 def step_prediction_table(engines: list[str], variants: dict, force_n: float) -> None:
     """The library rectangles' commanded-vs-measured error predicted from each engine's measured
     unit step response (a ``force_n`` step; linear superposition) beside the run itself."""
-    from wholebody.scenario.loader import load_scenario
     from wholebody.scenario.runner import run_scenario
-    from wholebody.scenario.schema import with_engine
 
     print(f"| scenario | engine | settings | step response per N: e at +1 / +10 / +50 / +99 ms [um/N] | "
           "largest e after the first 5 ms [um/N] (at [ms]) | "
@@ -44,7 +42,7 @@ def step_prediction_table(engines: list[str], variants: dict, force_n: float) ->
             s = unit_step_response(engine, axis, force_n, sim_overrides=ov)
             pred = predict_rectangle(s["e"], amp, 100)
             settings = sim_settings(engine, ov)
-            ts = run_scenario(with_engine(load_scenario(LIBRARY / f"{name}.yaml"), engine), sim_settings=settings).timeseries
+            ts = run_scenario(library_scenario(name, engine), sim_settings=settings).timeseries
             pushed = np.any(ts["push_force_n"] != 0.0, axis=1)
             e_run = ts["zmp_contacts_m"][pushed, axis] - ts["zmp_cmd_m"][pushed, axis]
             a, b = rms_split(pred), rms_split(e_run)

@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from engine_gaps.library import LIBRARY, WALKS, sim_settings
+from engine_gaps.library import WALKS, library_scenario, sim_settings
 from wholebody.analysis.contact_phases import rising_edges
 from wholebody.analysis.zmp_jumps import one_sample_jumps, running_median
 
@@ -16,11 +16,10 @@ def walk_events(scenario: str, engine: str, controller: str | None = None, sim_o
     them; one-sample ZMP jumps (> :data:`JUMP_M`, either axis) over the run and within 0.3 s of the
     push start; the peak y error raw and of the :data:`MEDIAN_SAMPLES` running median; the min
     support margin and whether a jump lies within 3 samples of it."""
-    from wholebody.scenario.loader import load_scenario
     from wholebody.scenario.runner import run_scenario
-    from wholebody.scenario.schema import scenario_to_dict, validate_scenario, with_engine
+    from wholebody.scenario.schema import scenario_to_dict, validate_scenario
 
-    sc = with_engine(load_scenario(LIBRARY / f"{scenario}.yaml"), engine)
+    sc = library_scenario(scenario, engine)
     if controller is not None:
         data = scenario_to_dict(sc)
         data["controller"] = controller

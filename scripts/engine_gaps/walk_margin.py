@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from engine_gaps.library import LIBRARY, WALK, WALKS
+from engine_gaps.library import WALK, library_scenario
 from wholebody.analysis.law_terms import law_terms
 
 
@@ -16,9 +16,7 @@ def walk_margin_table(engines: list[str], scenario: str = WALK, compare_at_s: tu
     falls below 5 % of the weight, and at ``compare_at_s`` (equal times on both engines) the CoM y error, its velocity
     error and u - mu in y split into the law's position and velocity terms (:func:`law_terms`)."""
     from wholebody.gait.support_region import signed_margin
-    from wholebody.scenario.loader import load_scenario
     from wholebody.scenario.runner import TalosRun
-    from wholebody.scenario.schema import with_engine
 
     print("| engine | lift-off after the push [s] (foot) | commanded margin at the first sample without that contact / its min in the 0.1 s after [mm] | "
           "min margin [mm] (at [s], ms after the lift-off) | commanded margin there / measured - commanded y there [mm] | "
@@ -26,7 +24,7 @@ def walk_margin_table(engines: list[str], scenario: str = WALK, compare_at_s: tu
           "that foot: planned lift-off [s], its normal force there [N], below 5 % of the weight from [s] |")
     print("|---|---|---|---|---|---|---|")
     for engine in engines:
-        run = TalosRun(with_engine(load_scenario(LIBRARY / f"{WALKS.get(scenario, scenario)}.yaml"), engine))
+        run = TalosRun(library_scenario(scenario, engine))
         ts = run.run_to_end().timeseries
         ref, gain = run.controller._reference, run.controller.law.K_y
         t = ts["time_s"]
