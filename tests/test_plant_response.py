@@ -17,7 +17,7 @@ from wholebody.analysis.frequency_response import fit_sinusoids, frequency_respo
 from wholebody.analysis.law_terms import law_terms
 from wholebody.analysis.multisine import FREQS_HZ, dither_signal
 from wholebody.analysis.step_response import predict_rectangle, rms_split
-from wholebody.analysis.zmp_jumps import command_cycle, one_sample_jumps, running_median
+from wholebody.analysis.zmp_jumps import command_cycle, one_sample_jumps, planar_jumps, running_median
 
 
 DT = 0.001
@@ -101,6 +101,9 @@ def test_one_sample_jumps_and_running_median_remove_a_rattle():
     z = smooth.copy()
     z[198:201] += 0.04
     assert list(one_sample_jumps(z)) == [198, 201]
+    planar = np.stack([np.zeros_like(z), z], axis=1)
+    planar[50, 0] = 0.02  # an x spike: jumps in and out at 50, 51
+    assert list(planar_jumps(planar)) == [50, 51, 198, 201]
     assert abs(np.max(z) - 0.09) < 1e-3
     assert abs(np.max(running_median(z)) - 0.05) < 5e-4
 

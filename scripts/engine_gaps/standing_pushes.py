@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from wholebody.analysis.zmp_jumps import one_sample_jumps, running_median
+from wholebody.analysis.zmp_jumps import planar_jumps, running_median
 
 
 def inside_check(engine: str, profile: str, direction_deg: float, magnitude: float) -> dict:
@@ -28,7 +28,7 @@ def inside_check(engine: str, profile: str, direction_deg: float, magnitude: flo
             "pushes": [push], "engine": engine}
     ts = run_scenario(validate_scenario(data)).timeseries
     margin = ts["support_margin_m"]
-    jumps = np.union1d(one_sample_jumps(ts["zmp_contacts_m"][:, 0]), one_sample_jumps(ts["zmp_contacts_m"][:, 1]))
+    jumps = planar_jumps(ts["zmp_contacts_m"])
     bad = np.flatnonzero(margin <= 0.0)
     near = int(sum(np.any(np.abs(jumps - k) <= 3) for k in bad))
     return {"bad": int(bad.size), "bad_at_jump": near, "jumps": int(jumps.size),

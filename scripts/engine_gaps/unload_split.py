@@ -6,7 +6,7 @@ import numpy as np
 
 from engine_gaps.library import LIBRARY
 from wholebody.analysis.foot_load import rms_by_load
-from wholebody.analysis.zmp_jumps import one_sample_jumps, running_median
+from wholebody.analysis.zmp_jumps import planar_jumps, running_median
 
 
 def unload_split_table(engines: list[str], scenario: str, times_s: list[float]) -> None:
@@ -37,7 +37,7 @@ def unload_split_table(engines: list[str], scenario: str, times_s: list[float]) 
         ex = ts["zmp_contacts_m"][:, 0] - ts["zmp_ref_m"][:, 0]
         sig = summ["zmp"]["x"]["sigma_m"]
         k = int(np.nanargmax(np.abs(ex)))
-        jumps = np.union1d(one_sample_jumps(ts["zmp_contacts_m"][:, 0]), one_sample_jumps(ts["zmp_contacts_m"][:, 1]))
+        jumps = planar_jumps(ts["zmp_contacts_m"])
         med = running_median(ex)
         cells = []
         for tt in times_s:

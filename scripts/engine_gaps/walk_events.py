@@ -6,7 +6,7 @@ import numpy as np
 
 from engine_gaps.library import WALKS, library_scenario, sim_settings
 from wholebody.analysis.contact_phases import rising_edges
-from wholebody.analysis.zmp_jumps import one_sample_jumps, running_median
+from wholebody.analysis.zmp_jumps import planar_jumps, running_median
 
 
 def walk_events(scenario: str, engine: str, controller: str | None = None, sim_overrides: dict | None = None) -> dict:
@@ -41,7 +41,7 @@ def walk_events(scenario: str, engine: str, controller: str | None = None, sim_o
         out[f"cmd_rms_{name}_mm"] = 1e3 * float(np.sqrt(np.mean(v ** 2)))
         out[f"top3_{name}"] = [(1e3 * float(v[j]), ms) for j, ms in zip(top, since)]
         out[f"cmd_rms_{name}_without_top3_mm"] = 1e3 * float(np.sqrt(np.mean(np.delete(v, top) ** 2)))
-    jumps = np.union1d(one_sample_jumps(ts["zmp_contacts_m"][:, 0]), one_sample_jumps(ts["zmp_contacts_m"][:, 1]))
+    jumps = planar_jumps(ts["zmp_contacts_m"])
     out["jumps_run"] = int(jumps.size)
     out["jumps_push"] = int(np.sum((jumps >= k0) & (jumps < k0 + 300)))
     ey = ts["zmp_contacts_m"][:, 1] - ts["zmp_ref_m"][:, 1]

@@ -19,6 +19,13 @@ def one_sample_jumps(zmp_m: np.ndarray, threshold_m: float = JUMP_M) -> np.ndarr
     return np.flatnonzero(np.abs(np.diff(z)) > threshold_m) + 1
 
 
+def planar_jumps(zmp_m: np.ndarray, threshold_m: float = JUMP_M) -> np.ndarray:
+    """Sorted indices k where either horizontal axis of ``zmp_m`` (N, >= 2) jumps by more than
+    ``threshold_m`` in one sample (:func:`one_sample_jumps` on x and on y, united)."""
+    z = np.asarray(zmp_m, dtype=float)
+    return np.union1d(one_sample_jumps(z[:, 0], threshold_m), one_sample_jumps(z[:, 1], threshold_m))
+
+
 def running_median(x: np.ndarray, width: int = MEDIAN_SAMPLES) -> np.ndarray:
     """Centered running median (edges: the nearest full window's values repeated by scipy)."""
     from scipy.ndimage import median_filter
