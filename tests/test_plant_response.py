@@ -10,7 +10,7 @@ from scipy import signal
 
 from wholebody.analysis.box_creep import box_creep
 from wholebody.analysis.com_split import com_split
-from wholebody.analysis.contact_phases import rising_edges, support_phase_masks
+from wholebody.analysis.contact_phases import falling_edges, rising_edges, support_phase_masks, true_runs
 from wholebody.analysis.creep import creep_law_fit, creep_law_predict, stance_creep
 from wholebody.analysis.foot_load import loaded_intervals, rms_by_load
 from wholebody.analysis.frequency_response import fit_sinusoids, frequency_response
@@ -73,6 +73,9 @@ def test_rising_edges_and_support_phases():
     right = np.array([1, 1, 1, 1, 1, 0, 0, 1, 1, 1], dtype=bool)
     assert list(rising_edges(left)) == [4, 9]
     assert list(rising_edges(right)) == [7]
+    assert list(falling_edges(left)) == [2, 8]
+    assert [(int(a), int(b)) for a, b in true_runs(left)] == [(0, 2), (4, 8), (9, 10)]
+    assert true_runs(np.zeros(4, dtype=bool)) == []
     ts = {"time_s": np.arange(10) * DT, "contact_left": left, "contact_right": right}
     ph = support_phase_masks(ts, 0.0)
     single, seg = ph["single"]

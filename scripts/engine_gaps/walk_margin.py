@@ -5,6 +5,7 @@ from __future__ import annotations
 import numpy as np
 
 from engine_gaps.library import WALK, library_scenario
+from wholebody.analysis.contact_phases import falling_edges
 from wholebody.analysis.law_terms import law_terms
 
 
@@ -33,7 +34,7 @@ def walk_margin_table(engines: list[str], scenario: str = WALK, compare_at_s: tu
         offs = []
         for side in ("left", "right"):
             c = np.asarray(ts[f"contact_{side}"], dtype=bool)
-            offs += [(int(k), side) for k in np.flatnonzero(c[:-1] & ~c[1:]) + 1 if k > pushed[0]]
+            offs += [(int(k), side) for k in falling_edges(c) if k > pushed[0]]
         k_off, side = min(offs)
 
         def cmd_margin(k: int) -> float:
@@ -54,7 +55,7 @@ def walk_margin_table(engines: list[str], scenario: str = WALK, compare_at_s: tu
                          f"{1e3 * (ts['zmp_cmd_m'][k, 1] - ref.zmp_m[k, 1]):.1f} = {1e3 * pos[k]:.1f} + {1e3 * vel[k]:.1f}")
         weight_n = float(run.params.mass_kg * run.settings.gravity_mps2)
         plan = np.asarray(run.controller.planned_contact[side][:n], dtype=bool)
-        planned_offs = np.flatnonzero(plan[:-1] & ~plan[1:]) + 1
+        planned_offs = falling_edges(plan)
         j = int(planned_offs[planned_offs <= k_off][-1])
         fz = ts[f"force_{side}_n"][:, 2]
         k5 = j + int(np.flatnonzero(fz[j:] < 0.05 * weight_n)[0])

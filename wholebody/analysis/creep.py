@@ -3,9 +3,11 @@ viscous creep law v_sole = c F_t fitted and integrated."""
 
 from __future__ import annotations
 
+from collections.abc import Iterator
+
 import numpy as np
 
-from wholebody.analysis.contact_phases import rising_edges
+from wholebody.analysis.contact_phases import falling_edges, rising_edges, true_runs
 
 
 def stance_creep(ts: dict, loaded_n: float = 200.0) -> list[dict]:
@@ -18,7 +20,7 @@ def stance_creep(ts: dict, loaded_n: float = 200.0) -> list[dict]:
         c = np.asarray(ts[f"contact_{side}"], dtype=bool)
         sole, f = ts[f"sole_{side}_m"][:, :2], ts[f"force_{side}_n"]
         ons = rising_edges(c)
-        offs = np.flatnonzero(c[:-1] & ~c[1:]) + 1
+        offs = falling_edges(c)
         for a in ons:
             later = offs[offs > a]
             b = int(later[0]) if later.size else len(c)
@@ -32,15 +34,14 @@ def stance_creep(ts: dict, loaded_n: float = 200.0) -> list[dict]:
     return sorted(out, key=lambda r: r["touchdown_s"])
 
 
-def heavy_stretches(ts: dict, creep_n: float = 200.0, skip_s: float = 0.02, min_s: float = 0.1):
+def heavy_stretches(ts: dict, creep_n: float = 200.0, skip_s: float = 0.02, min_s: float = 0.1) -> Iterator[tuple[str, int, int]]:
     """(side, first, end) sample ranges where a foot carries more than ``creep_n`` without
     interruption for at least ``min_s``, their first ``skip_s`` (the landing's slide) left out."""
     t = ts["time_s"]
     dt = float(t[1] - t[0])
     for side in ("left", "right"):
         heavy = np.asarray(ts[f"force_{side}_n"], dtype=float)[:, 2] > creep_n
-        e = np.flatnonzero(np.diff(np.concatenate([[0], heavy.astype(int), [0]])))
-        for a, b in zip(e[::2], e[1::2]):
+        for a, b in true_runs(heavy):
             if (b - a) * dt >= min_s:
                 yield side, a + int(round(skip_s / dt)), b
 

@@ -5,6 +5,8 @@ from __future__ import annotations
 
 import numpy as np
 
+from wholebody.analysis.contact_phases import true_runs
+
 
 def loaded_intervals(ts: dict, weight_n: float, planned: dict | None = None, creep_n: float = 200.0) -> list[dict]:
     """Per loaded interval of each foot (normal force above 5 % of ``weight_n`` without
@@ -27,12 +29,11 @@ def loaded_intervals(ts: dict, weight_n: float, planned: dict | None = None, cre
         f = np.asarray(ts[f"force_{side}_n"], dtype=float)
         p = np.asarray(ts[f"sole_{side}_m"], dtype=float)[:, :2]
         loaded = f[:, 2] > 0.05 * weight_n
-        edges = np.flatnonzero(np.diff(np.concatenate([[0], loaded.astype(int), [0]])))
         events = np.array([], dtype=int)
         if planned is not None:
             c = np.asarray(planned[side][:n], dtype=bool)
             events = np.flatnonzero(c[1:] != c[:-1]) + 1
-        for a, b in zip(edges[::2], edges[1::2]):
+        for a, b in true_runs(loaded):
             d = np.hypot(*(p[a:b] - p[a]).T)
             ratio = np.hypot(f[a:b, 0], f[a:b, 1]) / f[a:b, 2]
             kd, kr = int(np.argmax(d)), int(np.argmax(ratio))
