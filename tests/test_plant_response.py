@@ -10,6 +10,7 @@ from scipy import signal
 
 from wholebody.analysis.box_creep import box_creep
 from wholebody.analysis.com_split import com_split
+from wholebody.analysis.command_margin import command_margin_m
 from wholebody.analysis.contact_phases import falling_edges, rising_edges, support_phase_masks, true_runs
 from wholebody.analysis.creep import creep_law_fit, creep_law_predict, stance_creep
 from wholebody.analysis.foot_load import loaded_intervals, rms_by_load
@@ -299,3 +300,13 @@ def test_the_script_dispatches_to_its_modes():
     for flag in ("--push-timing", "--walk-events", "--dither", "--step-prediction", "--rigid-com", "--creep-servo",
                  "--contact-ratios", "--walk-margin", "--unload-split", "--survival-scan", "--inside-check"):
         assert flag in out.stdout
+
+
+def test_command_margin_is_the_signed_distance_in_the_recorded_polygon():
+    """A 0.2 x 0.1 m support rectangle recorded with two NaN padding rows: a command 20 mm from its
+    nearest edge reads +0.02 m, one 10 mm outside -0.01 m (1e-15), a NaN command NaN."""
+    rect = np.array([[-0.1, -0.05], [0.1, -0.05], [0.1, 0.05], [-0.1, 0.05], [np.nan, np.nan], [np.nan, np.nan]])
+    ts = {"support_polygon_m": np.stack([rect] * 3), "zmp_cmd_m": np.array([[0.0, 0.03], [0.11, 0.0], [np.nan, np.nan]])}
+    assert abs(command_margin_m(ts, 0) - 0.02) < 1e-15
+    assert abs(command_margin_m(ts, 1) + 0.01) < 1e-15
+    assert np.isnan(command_margin_m(ts, 2))

@@ -5,6 +5,7 @@ from __future__ import annotations
 import numpy as np
 
 from engine_gaps.library import LIBRARY, sim_settings
+from wholebody.analysis.command_margin import command_margin_m
 from wholebody.analysis.zmp_jumps import command_cycle, running_median
 
 
@@ -13,7 +14,6 @@ def command_cycle_table(engines: list[str], controller: str, variants: dict) -> 
     where the commanded ZMP alternates at 500 Hz (:func:`command_cycle`), where it sits within 1 mm
     of the inner loop's clamp (the support polygon shrunk by 10 mm), the first commanded samples,
     and the measured ZMP's 11 ms running median just before the first push."""
-    from wholebody.gait.support_region import signed_margin
     from wholebody.scenario.loader import load_scenario
     from wholebody.scenario.runner import run_scenario
     from wholebody.scenario.schema import scenario_to_dict, validate_scenario, with_engine
@@ -32,9 +32,7 @@ def command_cycle_table(engines: list[str], controller: str, variants: dict) -> 
         ok = np.all(np.isfinite(u), axis=1)
         clamp = []
         for k in np.flatnonzero(ok):
-            poly = ts["support_polygon_m"][k]
-            poly = poly[np.isfinite(poly[:, 0])]
-            clamp.append(abs(signed_margin((float(u[k, 0]), float(u[k, 1])), poly) - 0.01) < 1e-3)
+            clamp.append(abs(command_margin_m(ts, k) - 0.01) < 1e-3)
         for a, name in enumerate("xy"):
             first = " ".join(f"{1e3 * v:.0f}" for v in u[1:15, a])
             before = 1e3 * float(running_median(ts["zmp_contacts_m"][:, a])[990])

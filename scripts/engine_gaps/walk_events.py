@@ -5,6 +5,7 @@ from __future__ import annotations
 import numpy as np
 
 from engine_gaps.library import WALKS, library_scenario, sim_settings
+from wholebody.analysis.command_margin import command_margin_m
 from wholebody.analysis.contact_phases import rising_edges
 from wholebody.analysis.zmp_jumps import planar_jumps, running_median
 
@@ -61,13 +62,7 @@ def walk_events(scenario: str, engine: str, controller: str | None = None, sim_o
     mm = running_median(ts["support_margin_m"])
     out["median_min_margin_mm"] = 1e3 * float(np.nanmin(mm))
     # the min margin split: the commanded ZMP's margin in the same polygon, minus measured - commanded
-    from wholebody.gait.support_region import signed_margin
-
-    poly = ts["support_polygon_m"][km]
-    poly = poly[np.isfinite(poly[:, 0])]
-    u = ts["zmp_cmd_m"][km]
-    out["cmd_margin_at_min_mm"] = 1e3 * float(signed_margin((float(u[0]), float(u[1])), poly)) \
-        if np.all(np.isfinite(u)) and len(poly) >= 3 else float("nan")
+    out["cmd_margin_at_min_mm"] = 1e3 * command_margin_m(ts, km) if np.all(np.isfinite(ts["zmp_cmd_m"][km])) else float("nan")
     return out
 
 

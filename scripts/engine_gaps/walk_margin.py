@@ -5,6 +5,7 @@ from __future__ import annotations
 import numpy as np
 
 from engine_gaps.library import WALK, library_scenario
+from wholebody.analysis.command_margin import command_margin_m
 from wholebody.analysis.contact_phases import falling_edges
 from wholebody.analysis.law_terms import law_terms
 
@@ -16,7 +17,6 @@ def walk_margin_table(engines: list[str], scenario: str = WALK, compare_at_s: tu
     ZMP y there), that foot's planned lift-off with the normal force left at it and when the force
     falls below 5 % of the weight, and at ``compare_at_s`` (equal times on both engines) the CoM y error, its velocity
     error and u - mu in y split into the law's position and velocity terms (:func:`law_terms`)."""
-    from wholebody.gait.support_region import signed_margin
     from wholebody.scenario.runner import TalosRun
 
     print("| engine | lift-off after the push [s] (foot) | commanded margin at the first sample without that contact / its min in the 0.1 s after [mm] | "
@@ -37,14 +37,8 @@ def walk_margin_table(engines: list[str], scenario: str = WALK, compare_at_s: tu
             offs += [(int(k), side) for k in falling_edges(c) if k > pushed[0]]
         k_off, side = min(offs)
 
-        def cmd_margin(k: int) -> float:
-            poly = ts["support_polygon_m"][k]
-            poly = poly[np.isfinite(poly[:, 0])]
-            u = ts["zmp_cmd_m"][k]
-            return float(signed_margin((float(u[0]), float(u[1])), poly))
-
         window = range(k_off, min(k_off + 100, n))
-        cmin = min(cmd_margin(k) for k in window)
+        cmin = min(command_margin_m(ts, k) for k in window)
         km = int(np.nanargmin(ts["support_margin_m"]))
         pos, vel = law_terms(gain, ts["com_meas_m"][:, 1], ts["com_vel_meas_mps"][:, 1], ref.com_m[:n, 1], ref.com_vel_mps[:n, 1])
         cells = []
@@ -59,7 +53,7 @@ def walk_margin_table(engines: list[str], scenario: str = WALK, compare_at_s: tu
         j = int(planned_offs[planned_offs <= k_off][-1])
         fz = ts[f"force_{side}_n"][:, 2]
         k5 = j + int(np.flatnonzero(fz[j:] < 0.05 * weight_n)[0])
-        print(f"| {engine} | {t[k_off]:.3f} ({side}) | {1e3 * cmd_margin(k_off):.1f} / {1e3 * cmin:.1f} | "
+        print(f"| {engine} | {t[k_off]:.3f} ({side}) | {1e3 * command_margin_m(ts, k_off):.1f} / {1e3 * cmin:.1f} | "
               f"{1e3 * ts['support_margin_m'][km]:.1f} ({t[km]:.3f}, {int(round(1e3 * (t[km] - t[k_off])))}) | "
-              f"{1e3 * cmd_margin(km):.1f} / {1e3 * (ts['zmp_contacts_m'][km, 1] - ts['zmp_cmd_m'][km, 1]):.1f} | {'; '.join(cells)} | "
+              f"{1e3 * command_margin_m(ts, km):.1f} / {1e3 * (ts['zmp_contacts_m'][km, 1] - ts['zmp_cmd_m'][km, 1]):.1f} | {'; '.join(cells)} | "
               f"{t[j]:.3f}, {fz[j - 1]:.0f}, {t[k5]:.3f} |", flush=True)
