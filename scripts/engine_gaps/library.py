@@ -72,3 +72,14 @@ def force_step_run(engine: str, axis: int, force_n: float, start_s: float = 1.0,
 
     backend.step = pushed_step
     return run.run_to_end().timeseries
+
+
+def step_per_newton(engine: str, axis: int, force_n: float, keys: tuple[str, ...], start_s: float = 1.0,
+                    duration_s: float = 1.5, sim_overrides: dict | None = None, controller: str = "robust") -> dict:
+    """The answer per newton to a constant force step on ``axis`` (:func:`force_step_run` with
+    ``force_n`` minus the unforced baseline, divided by ``force_n``) of each recorded channel in
+    ``keys``, on ``axis``, from the first sample the force acts (index 0) on."""
+    base = force_step_run(engine, axis, 0.0, start_s, duration_s, sim_overrides=sim_overrides, controller=controller)
+    push = force_step_run(engine, axis, force_n, start_s, duration_s, sim_overrides=sim_overrides, controller=controller)
+    k0 = int(round(start_s / (base["time_s"][1] - base["time_s"][0])))
+    return {key: (push[key][k0:, axis] - base[key][k0:, axis]) / force_n for key in keys}

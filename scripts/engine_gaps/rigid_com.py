@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from engine_gaps.library import LIBRARY, force_step_run, sim_settings
+from engine_gaps.library import LIBRARY, sim_settings, step_per_newton
 from wholebody.analysis.com_split import com_split
 from wholebody.analysis.step_response import predict_rectangle
 
@@ -31,9 +31,7 @@ def rigid_com_run(engine: str, force_n: float, sim_overrides: dict | None = None
     model = load_robot_model("talos")
     out = {}
     for axis, (k0, amp) in COMPARE_PUSHES.items():
-        base = force_step_run(engine, axis, 0.0, 1.0, 1.5, sim_overrides=sim_overrides, controller="rigid")
-        push = force_step_run(engine, axis, force_n, 1.0, 1.5, sim_overrides=sim_overrides, controller="rigid")
-        step = (push["com_meas_m"][1000:, axis] - base["com_meas_m"][1000:, axis]) / force_n
+        step = step_per_newton(engine, axis, force_n, ("com_meas_m",), 1.0, 1.5, sim_overrides, "rigid")["com_meas_m"]
         pred = err[k0 - 1, axis] + predict_rectangle(step, amp, 100, 400)
         win = err[k0:k0 + 400, axis]
         kr, kp = int(np.argmax(np.abs(win))), int(np.argmax(np.abs(pred)))

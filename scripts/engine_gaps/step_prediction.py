@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from engine_gaps.library import LIBRARY, force_step_run, library_scenario, sim_settings
+from engine_gaps.library import LIBRARY, library_scenario, sim_settings, step_per_newton
 from wholebody.analysis.step_response import predict_rectangle, rms_split
 
 
@@ -13,12 +13,8 @@ def unit_step_response(engine: str, axis: int, force_n: float = 10.0, start_s: f
     """Per newton of a force step at the CoM (``force_n`` against the unforced baseline, standing):
     measured ZMP - commanded ZMP (``e``), measured ZMP (``p``), commanded ZMP (``u``) on ``axis``,
     from the first sample the force acts (index 0) on."""
-    base = force_step_run(engine, axis, 0.0, start_s, sim_overrides=sim_overrides)
-    push = force_step_run(engine, axis, force_n, start_s, sim_overrides=sim_overrides)
-    k0 = int(round(start_s / (base["time_s"][1] - base["time_s"][0])))
-    out = {}
-    for name, key in (("p", "zmp_contacts_m"), ("u", "zmp_cmd_m")):
-        out[name] = (push[key][k0:, axis] - base[key][k0:, axis]) / force_n
+    s = step_per_newton(engine, axis, force_n, ("zmp_contacts_m", "zmp_cmd_m"), start_s, sim_overrides=sim_overrides)
+    out = {"p": s["zmp_contacts_m"], "u": s["zmp_cmd_m"]}
     out["e"] = out["p"] - out["u"]
     return out
 
@@ -66,10 +62,7 @@ def rigid_prediction_table(engines: list[str], force_n: float) -> None:
           "run: peak displacement [mm] (at [ms]) | run: min margin [mm] |")
     print("|---|---|---|---|---|")
     for engine in engines:
-        base = force_step_run(engine, 0, 0.0, 1.0, 1.8, controller="rigid")
-        push = force_step_run(engine, 0, force_n, 1.0, 1.8, controller="rigid")
-        k0 = 1000
-        step = (push["zmp_contacts_m"][k0:, 0] - base["zmp_contacts_m"][k0:, 0]) / force_n
+        step = step_per_newton(engine, 0, force_n, ("zmp_contacts_m",), 1.0, 1.8, controller="rigid")["zmp_contacts_m"]
         pred = predict_rectangle(step, 50.0, 100, 400)
         data = scenario_to_dict(load_scenario(LIBRARY / "compare_controllers.yaml"))
         data["controller"] = "rigid"
