@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from engine_gaps.library import LIBRARY, sim_settings
+from engine_gaps.library import compare_scenario, sim_settings
 from wholebody.analysis.command_margin import command_margin_m
 from wholebody.analysis.zmp_jumps import command_cycle, running_median
 
@@ -14,19 +14,15 @@ def command_cycle_table(engines: list[str], controller: str, variants: dict) -> 
     where the commanded ZMP alternates at 500 Hz (:func:`command_cycle`), where it sits within 1 mm
     of the inner loop's clamp (the support polygon shrunk by 10 mm), the first commanded samples,
     and the measured ZMP's 11 ms running median just before the first push."""
-    from wholebody.scenario.loader import load_scenario
     from wholebody.scenario.runner import run_scenario
-    from wholebody.scenario.schema import scenario_to_dict, validate_scenario, with_engine
 
     print("| controller | engine | axis | 500 Hz alternation of u [fraction of samples] | u at the clamp [fraction] | "
           "u, first 14 samples [mm] | measured ZMP before the push, running median [mm] | peak / sigma |")
     print("|---|---|---|---|---|---|---|---|")
     runs = [(e, "", None) for e in engines] + [("mujoco", f" ({n})", ov) for n, ov in variants.items()]
     for engine, vname, ov in runs:
-        data = scenario_to_dict(with_engine(load_scenario(LIBRARY / "compare_controllers.yaml"), engine))
-        data["controller"] = controller
         settings = sim_settings(engine, ov)
-        result = run_scenario(validate_scenario(data), sim_settings=settings)
+        result = run_scenario(compare_scenario(engine, controller), sim_settings=settings)
         ts, summ = result.timeseries, result.summary
         u = ts["zmp_cmd_m"]
         ok = np.all(np.isfinite(u), axis=1)

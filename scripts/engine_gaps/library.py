@@ -83,3 +83,14 @@ def step_per_newton(engine: str, axis: int, force_n: float, keys: tuple[str, ...
     push = force_step_run(engine, axis, force_n, start_s, duration_s, sim_overrides=sim_overrides, controller=controller)
     k0 = int(round(start_s / (base["time_s"][1] - base["time_s"][0])))
     return {key: (push[key][k0:, axis] - base[key][k0:, axis]) / force_n for key in keys}
+
+
+def compare_scenario(engine: str, controller: str) -> "Scenario":
+    """The library's compare scenario (scripts/scenarios/compare_controllers.yaml: the 0.1 s x and y
+    rectangles) with ``controller`` on ``engine``."""
+    from wholebody.scenario.loader import load_scenario
+    from wholebody.scenario.schema import scenario_to_dict, validate_scenario, with_engine
+
+    data = scenario_to_dict(load_scenario(LIBRARY / "compare_controllers.yaml"))
+    data["controller"] = controller
+    return with_engine(validate_scenario(data), engine)

@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from engine_gaps.library import LIBRARY, sim_settings, step_per_newton
+from engine_gaps.library import compare_scenario, sim_settings, step_per_newton
 from wholebody.analysis.com_split import com_split
 from wholebody.analysis.step_response import predict_rectangle
 
@@ -19,14 +19,10 @@ def rigid_com_run(engine: str, force_n: float, sim_overrides: dict | None = None
     step response of the measured CoM (the error before the push plus force x (s(t) - s(t - 0.1 s))),
     and the run's displacement at the peak split into the feet's motion and the joints' (:func:`com_split`)."""
     from wholebody.body.model import load_robot_model
-    from wholebody.scenario.loader import load_scenario
     from wholebody.scenario.runner import run_scenario
-    from wholebody.scenario.schema import scenario_to_dict, validate_scenario, with_engine
 
     settings = sim_settings(engine, sim_overrides)
-    data = scenario_to_dict(load_scenario(LIBRARY / "compare_controllers.yaml"))
-    data["controller"] = "rigid"
-    ts = run_scenario(with_engine(validate_scenario(data), engine), sim_settings=settings).timeseries
+    ts = run_scenario(compare_scenario(engine, "rigid"), sim_settings=settings).timeseries
     err = ts["com_meas_m"][:, :2] - ts["com_ref_m"][:, :2]
     model = load_robot_model("talos")
     out = {}

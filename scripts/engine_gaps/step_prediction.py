@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from engine_gaps.library import LIBRARY, library_scenario, sim_settings, step_per_newton
+from engine_gaps.library import compare_scenario, library_scenario, sim_settings, step_per_newton
 from wholebody.analysis.step_response import predict_rectangle, rms_split
 
 
@@ -54,9 +54,7 @@ def rigid_prediction_table(engines: list[str], force_n: float) -> None:
     and the compare scenario's 50 N x 0.1 s rectangle (at 2.5 s) predicted from it by superposition
     (force x (s(t) - s(t - 0.1 s))) beside the compare scenario's rigid run: the peak ZMP
     displacement toward the toe from the pre-push mean, its time, and the run's min margin."""
-    from wholebody.scenario.loader import load_scenario
     from wholebody.scenario.runner import run_scenario
-    from wholebody.scenario.schema import scenario_to_dict, validate_scenario, with_engine
 
     print(f"| engine | {force_n:g} N step: ZMP x at +10 / +50 / +100 / +300 ms [um/N] | predicted peak displacement [mm] (at [ms]) | "
           "run: peak displacement [mm] (at [ms]) | run: min margin [mm] |")
@@ -64,9 +62,7 @@ def rigid_prediction_table(engines: list[str], force_n: float) -> None:
     for engine in engines:
         step = step_per_newton(engine, 0, force_n, ("zmp_contacts_m",), 1.0, 1.8, controller="rigid")["zmp_contacts_m"]
         pred = predict_rectangle(step, 50.0, 100, 400)
-        data = scenario_to_dict(load_scenario(LIBRARY / "compare_controllers.yaml"))
-        data["controller"] = "rigid"
-        ts = run_scenario(with_engine(validate_scenario(data), engine)).timeseries
+        ts = run_scenario(compare_scenario(engine, "rigid")).timeseries
         z = ts["zmp_contacts_m"][:, 0]
         disp = z[2500:2900] - np.mean(z[2400:2500])
         kp, kr = int(np.argmax(pred)), int(np.argmax(disp))
