@@ -7,6 +7,17 @@ import numpy as np
 from wholebody.analysis.zmp_jumps import planar_jumps, running_median
 
 
+def standing_push(profile: str, direction_deg: float, magnitude: float) -> dict:
+    """The bisections' standing push along ``direction_deg``: ``profile`` "worst_case", the push (16)
+    of ``magnitude`` gamma(theta) from 0.3 s; otherwise a 0.1 s push of ``magnitude`` N at 1.0 s
+    with that profile."""
+    if profile == "worst_case":
+        return {"start_s": 0.3, "profile": "worst_case", "direction_deg": float(direction_deg), "energy_gamma": float(magnitude)}
+    a = np.radians(direction_deg)
+    return {"start_s": 1.0, "duration_s": 0.1, "profile": profile,
+            "force_n": [float(magnitude * np.cos(a)), float(magnitude * np.sin(a)), 0.0]}
+
+
 def inside_check(engine: str, profile: str, direction_deg: float, magnitude: float) -> dict:
     """The bisections' standing case (robust; a 0.1 s rectangle of ``magnitude`` N at 1.0 s, 3 s
     run, or the worst case (16) of ``magnitude`` gamma(theta) from 0.3 s, 4 s run) on one engine:
@@ -16,16 +27,9 @@ def inside_check(engine: str, profile: str, direction_deg: float, magnitude: flo
     from wholebody.scenario.runner import run_scenario
     from wholebody.scenario.schema import validate_scenario
 
-    if profile == "worst_case":
-        push = {"start_s": 0.3, "profile": "worst_case", "direction_deg": float(direction_deg), "energy_gamma": float(magnitude)}
-        duration = 4.0
-    else:
-        a = np.radians(direction_deg)
-        push = {"start_s": 1.0, "duration_s": 0.1, "profile": profile,
-                "force_n": [float(magnitude * np.cos(a)), float(magnitude * np.sin(a)), 0.0]}
-        duration = 3.0
+    duration = 4.0 if profile == "worst_case" else 3.0
     data = {"robot": "talos", "controller": "robust", "duration_s": duration, "gait": {"type": "stand"},
-            "pushes": [push], "engine": engine}
+            "pushes": [standing_push(profile, direction_deg, magnitude)], "engine": engine}
     ts = run_scenario(validate_scenario(data)).timeseries
     margin = ts["support_margin_m"]
     jumps = planar_jumps(ts["zmp_contacts_m"])
@@ -61,15 +65,10 @@ def survival_scan_table(engines: list[str], direction_deg: float, forces_n: list
     head = "energy [gamma]" if profile == "worst_case" else "force [N]"
     print(f"| {head} at {direction_deg:g} deg | " + " | ".join(f"{n}: fell (capture steps, last touchdown [s])" for _, n, _ in runs) + " |")
     print("|---|" + "---|" * len(runs))
-    a = np.radians(direction_deg)
     for f in forces_n:
         cells = []
         for engine, _, sim in runs:
-            if profile == "worst_case":
-                push = {"start_s": 0.3, "profile": "worst_case", "direction_deg": float(direction_deg), "energy_gamma": float(f)}
-            else:
-                push = {"start_s": 1.0, "duration_s": 0.1, "profile": "rectangle",
-                        "force_n": [float(f * np.cos(a)), float(f * np.sin(a)), 0.0]}
+            push = standing_push("worst_case" if profile == "worst_case" else "rectangle", direction_deg, f)
             data = {"robot": "talos", "controller": "robust", "duration_s": 8.0 if profile == "worst_case" else 3.0,
                     "gait": {"type": "stand"}, "engine": engine, "pushes": [push]}
             if sim:
