@@ -87,12 +87,12 @@ def main() -> None:
     ap.add_argument("--no-anchor", action="store_true", help="--walk-events: also PyBullet with friction anchors off")
     args = ap.parse_args()
     engines = [e.strip() for e in args.engines.split(",")]
+    kv500 = {"kv 500": {"servo_damping_nms": 500.0}} if args.kv500 else {}
     if args.push_timing:
         push_timing(engines, [float(v) for v in args.offsets_ms.split(",")], [w.strip() for w in args.walks.split(",")])
     if args.walk_events:
-        variants = {"kv 500": {"servo_damping_nms": 500.0}} if args.kv500 else {}
         pb = {"friction_anchor false": {"friction_anchor": False}} if args.no_anchor else {}
-        walk_events_table(engines, [w.strip() for w in args.walks.split(",")], args.controller, variants, pb)
+        walk_events_table(engines, [w.strip() for w in args.walks.split(",")], args.controller, kv500, pb)
     if args.creep:
         creep_table(engines, args.creep)
     if args.slip_events:
@@ -113,23 +113,17 @@ def main() -> None:
         profile = parts[0] if len(parts) == 3 else "rectangle"
         survival_scan_table(engines, float(parts[-2]), [float(v) for v in parts[-1].split(",")], args.no_anchor, profile)
     if args.command_cycle:
-        variants = {"kv 500": {"servo_damping_nms": 500.0}} if args.kv500 else {}
-        command_cycle_table(engines, args.command_cycle, variants)
+        command_cycle_table(engines, args.command_cycle, kv500)
     if args.rigid_prediction:
         rigid_prediction_table(engines, args.rigid_prediction)
     if args.rigid_com:
-        variants = {"kv 500": {"servo_damping_nms": 500.0}} if args.kv500 else {}
-        if args.stiff_contact:
-            variants.update(STIFF_VARIANTS)
-        rigid_com_table(engines, args.rigid_com, variants)
+        rigid_com_table(engines, args.rigid_com, {**kv500, **(STIFF_VARIANTS if args.stiff_contact else {})})
     if args.inside_check:
         inside_table(engines, [c.strip() for c in args.inside_check.split(",")])
     if args.step_prediction:
-        variants = {"kv 500": {"servo_damping_nms": 500.0}} if args.kv500 else {}
-        step_prediction_table(engines, variants, args.step_prediction)
+        step_prediction_table(engines, kv500, args.step_prediction)
     if args.dither:
-        variants = {"kv 500": {"servo_damping_nms": 500.0}} if args.kv500 else {}
-        dither_table(engines, args.dither, ["xy".index(a.strip()) for a in args.axes.split(",")], args.walk, args, variants)
+        dither_table(engines, args.dither, ["xy".index(a.strip()) for a in args.axes.split(",")], args.walk, args, kv500)
 
 
 if __name__ == "__main__":
