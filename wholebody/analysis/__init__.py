@@ -4,8 +4,10 @@ small probes, used by the measurement scripts (scripts/plant_response.py, docs/e
 
 - :mod:`.frequency_response`: least-squares phasors, the closed-loop (indirect) plant estimate;
 - :mod:`.multisine`: the dither and its frequencies;
-- :mod:`.contact_phases`: touchdowns, single / double support;
-- :mod:`.zmp_jumps`: one-sample CoP jumps, the running median, the command's 500 Hz alternation;
+- :mod:`.contact_phases`: touchdowns, lift-offs, uninterrupted stretches, single / double support;
+- :mod:`.zmp_jumps`: one-sample CoP jumps (per axis, both axes), the running median, the command's
+  500 Hz alternation;
+- :mod:`.command_margin`: the commanded ZMP's margin in the recorded support polygon;
 - :mod:`.step_response`: rectangles predicted from a step response;
 - :mod:`.creep`: stance creep, the viscous creep law;
 - :mod:`.foot_load`: loaded intervals, an error split by a foot's load;
