@@ -11,7 +11,7 @@ from scipy import signal
 from wholebody.analysis.box_creep import box_creep
 from wholebody.analysis.com_split import com_split
 from wholebody.analysis.command_margin import command_margin_m
-from wholebody.analysis.contact_phases import falling_edges, rising_edges, support_phase_masks, true_runs
+from wholebody.analysis.contact_phases import falling_edges, rising_edges, support_phase_masks, touchdowns, true_runs
 from wholebody.analysis.creep import creep_law_fit, creep_law_predict, stance_creep
 from wholebody.analysis.foot_load import loaded_intervals, rms_by_load
 from wholebody.analysis.frequency_response import fit_sinusoids, frequency_response
@@ -78,6 +78,7 @@ def test_rising_edges_and_support_phases():
     assert [(int(a), int(b)) for a, b in true_runs(left)] == [(0, 2), (4, 8), (9, 10)]
     assert true_runs(np.zeros(4, dtype=bool)) == []
     ts = {"time_s": np.arange(10) * DT, "contact_left": left, "contact_right": right}
+    assert list(touchdowns(ts)) == [4, 7, 9]
     ph = support_phase_masks(ts, 0.0)
     single, seg = ph["single"]
     assert list(np.flatnonzero(single)) == [2, 3, 5, 6, 8]

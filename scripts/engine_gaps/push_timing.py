@@ -5,7 +5,7 @@ from __future__ import annotations
 import numpy as np
 
 from engine_gaps.library import LIBRARY, WALKS
-from wholebody.analysis.contact_phases import rising_edges
+from wholebody.analysis.contact_phases import touchdowns
 from wholebody.analysis.zmp_jumps import running_median
 
 
@@ -35,7 +35,7 @@ def push_timing_run(scenario: str, engine: str, push_start_s: float | None, dura
     t = ts["time_s"]
     pushed = np.any(ts["push_force_n"] != 0.0, axis=1)
     k0 = int(np.flatnonzero(pushed)[0])
-    downs = np.sort(np.concatenate([rising_edges(ts["contact_left"]), rising_edges(ts["contact_right"])]))
+    downs = touchdowns(ts)
     near = downs[(downs <= np.flatnonzero(pushed)[-1])]
     td = int(near[np.argmin(np.abs(near - k0))]) if near.size else -1
     d = ts["zmp_contacts_m"][:, :2] - ts["zmp_cmd_m"][:, :2]

@@ -6,7 +6,7 @@ import numpy as np
 
 from engine_gaps.library import WALKS, library_scenario, sim_settings
 from wholebody.analysis.command_margin import command_margin_m
-from wholebody.analysis.contact_phases import rising_edges
+from wholebody.analysis.contact_phases import touchdowns
 from wholebody.analysis.zmp_jumps import planar_jumps, running_median
 
 
@@ -31,7 +31,7 @@ def walk_events(scenario: str, engine: str, controller: str | None = None, sim_o
     t = ts["time_s"]
     pushed = np.any(ts["push_force_n"] != 0.0, axis=1)
     k0 = int(np.flatnonzero(pushed)[0])
-    downs = np.sort(np.concatenate([rising_edges(ts["contact_left"]), rising_edges(ts["contact_right"])]))
+    downs = touchdowns(ts)
     d = ts["zmp_contacts_m"][:, :2] - ts["zmp_cmd_m"][:, :2]
     idx = np.flatnonzero(pushed)
     out = {"engine": engine, "fell": bool(s["fell"]), "touchdowns_s": t[downs]}

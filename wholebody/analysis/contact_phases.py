@@ -12,6 +12,11 @@ def rising_edges(flag: np.ndarray) -> np.ndarray:
     return np.flatnonzero(f[1:] & ~f[:-1]) + 1
 
 
+def touchdowns(ts: dict) -> np.ndarray:
+    """Sorted sample indices where either foot's recorded contact flag turns on."""
+    return np.sort(np.concatenate([rising_edges(ts["contact_left"]), rising_edges(ts["contact_right"])]))
+
+
 def falling_edges(flag: np.ndarray) -> np.ndarray:
     """Sample indices where a boolean series turns False (a lift-off in a contact flag)."""
     f = np.asarray(flag, dtype=bool)
