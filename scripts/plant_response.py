@@ -1,25 +1,25 @@
-"""The plant each engine presents to the controller, and what the cross-engine gaps of the walk
-come from (docs/engines.md, "Disagreements, each explained").
+"""The plant each engine presents to the controller, and what the cross-engine gaps come from
+(docs/engines.md, "Disagreements, each explained"): one command line, one measurement mode per
+flag, each mode a module of ``scripts/engine_gaps/`` and its analysis in ``wholebody.analysis``.
 
-Two measurements:
+Modes (each documented with its table in docs/engines.md):
 
-- ``--push-timing``: the walk with the lateral push (``walk_8_steps_lateral_push`` and its 3 ms
-  oracle variant) with the push start moved in steps, per engine. Every run records the swing
-  foot's touchdown before / during the push (the contact flag turning on); the peak y error and the
-  commanded-vs-measured ZMP RMS during the push are printed against the push start *relative to
-  that touchdown*. If the engines' curves agree at equal relative timing, the gap at the scenario's
-  nominal start is the touchdown time, not the response to the push.
-- ``--dither``: the measured plant from the commanded CoM (the IK target) to the measured ZMP and
-  to the measured CoM, per axis: a multisine dither (one component per frequency) is added to the
-  controller's CoM target; the same run without the dither is the baseline, so the difference of
-  the two deterministic runs is the answer to the dither alone. Closed-loop identification by the
-  indirect method: P = Y / U with Y (measured ZMP or CoM) and U (the commanded CoM actually sent,
-  dither plus the controller's reaction) both fitted at the dither frequencies against the
-  dither (:func:`frequency_response`). Also T = (measured ZMP) / (commanded ZMP u) if the
-  controller commands one. Windows: quiet standing, or the walk's single / double support.
+- ``--push-timing``: the walk's push start moved in steps; peaks against the push start relative
+  to the touchdown.
+- ``--walk-events``: the walks as written: one-sample CoP jumps, 11 ms running medians.
+- ``--dither com|zmp``: closed-loop plant identification with a multisine dither (indirect
+  method, :func:`wholebody.analysis.frequency_response.frequency_response`).
+- ``--step-prediction N`` / ``--rigid-prediction N`` / ``--rigid-com N``: a force-step response
+  at the CoM predicting the rectangles' RMS, the rigid posture's peak and its CoM error.
+- ``--inside-check CASES`` / ``--survival-scan DIR:F1,...``: pushes probed one force at a time.
+- ``--command-cycle CONTROLLER``: the 500 Hz alternation of the commanded ZMP.
+- ``--creep WALK`` / ``--creep-law`` / ``--creep-servo`` / ``--slip-events`` / ``--contact-ratios``:
+  where the feet slide, and why.
+- ``--unload-split SCENARIO`` / ``--walk-margin``: errors split by the unloading foot's load, the
+  walk's minimum margin at equal times.
 
     python scripts/plant_response.py --push-timing
-    python scripts/plant_response.py --dither --engines pybullet,mujoco --axes x,y
+    python scripts/plant_response.py --dither com --engines pybullet,mujoco --axes x,y
 """
 
 from __future__ import annotations
