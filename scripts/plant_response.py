@@ -1,25 +1,25 @@
-"""The plant each engine presents to the controller, and what the cross-engine gaps of the walk
-come from (docs/engines.md, "Disagreements, each explained").
+"""The plant each engine presents to the controller, and what the cross-engine gaps come from
+(docs/engines.md, "Disagreements, each explained"): one command line, one measurement mode per
+flag, each mode a module of ``scripts/engine_gaps/`` and its analysis in ``wholebody.analysis``.
 
-Two measurements:
+Modes (each documented with its table in docs/engines.md):
 
-- ``--push-timing``: the walk with the lateral push (``walk_8_steps_lateral_push`` and its 3 ms
-  oracle variant) with the push start moved in steps, per engine. Every run records the swing
-  foot's touchdown before / during the push (the contact flag turning on); the peak y error and the
-  commanded-vs-measured ZMP RMS during the push are printed against the push start *relative to
-  that touchdown*. If the engines' curves agree at equal relative timing, the gap at the scenario's
-  nominal start is the touchdown time, not the response to the push.
-- ``--dither``: the measured plant from the commanded CoM (the IK target) to the measured ZMP and
-  to the measured CoM, per axis: a multisine dither (one component per frequency) is added to the
-  controller's CoM target; the same run without the dither is the baseline, so the difference of
-  the two deterministic runs is the answer to the dither alone. Closed-loop identification by the
-  indirect method: P = Y / U with Y (measured ZMP or CoM) and U (the commanded CoM actually sent,
-  dither plus the controller's reaction) both fitted at the dither frequencies against the
-  dither (:func:`frequency_response`). Also T = (measured ZMP) / (commanded ZMP u) if the
-  controller commands one. Windows: quiet standing, or the walk's single / double support.
+- ``--push-timing``: the walk's push start moved in steps; peaks against the push start relative
+  to the touchdown.
+- ``--walk-events``: the walks as written: one-sample CoP jumps, 11 ms running medians.
+- ``--dither com|zmp``: closed-loop plant identification with a multisine dither (indirect
+  method, :func:`wholebody.analysis.frequency_response.frequency_response`).
+- ``--step-prediction N`` / ``--rigid-prediction N`` / ``--rigid-com N``: a force-step response
+  at the CoM predicting the rectangles' RMS, the rigid posture's peak and its CoM error.
+- ``--inside-check CASES`` / ``--survival-scan DIR:F1,...``: pushes probed one force at a time.
+- ``--command-cycle CONTROLLER``: the 500 Hz alternation of the commanded ZMP.
+- ``--creep WALK`` / ``--creep-law`` / ``--creep-servo`` / ``--slip-events`` / ``--contact-ratios``:
+  where the feet slide, and why.
+- ``--unload-split SCENARIO`` / ``--walk-margin``: errors split by the unloading foot's load, the
+  walk's minimum margin at equal times.
 
     python scripts/plant_response.py --push-timing
-    python scripts/plant_response.py --dither --engines pybullet,mujoco --axes x,y
+    python scripts/plant_response.py --dither com --engines pybullet,mujoco --axes x,y
 """
 
 from __future__ import annotations
@@ -87,12 +87,12 @@ def main() -> None:
     ap.add_argument("--no-anchor", action="store_true", help="--walk-events: also PyBullet with friction anchors off")
     args = ap.parse_args()
     engines = [e.strip() for e in args.engines.split(",")]
+    kv500 = {"kv 500": {"servo_damping_nms": 500.0}} if args.kv500 else {}
     if args.push_timing:
         push_timing(engines, [float(v) for v in args.offsets_ms.split(",")], [w.strip() for w in args.walks.split(",")])
     if args.walk_events:
-        variants = {"kv 500": {"servo_damping_nms": 500.0}} if args.kv500 else {}
         pb = {"friction_anchor false": {"friction_anchor": False}} if args.no_anchor else {}
-        walk_events_table(engines, [w.strip() for w in args.walks.split(",")], args.controller, variants, pb)
+        walk_events_table(engines, [w.strip() for w in args.walks.split(",")], args.controller, kv500, pb)
     if args.creep:
         creep_table(engines, args.creep)
     if args.slip_events:
@@ -113,23 +113,17 @@ def main() -> None:
         profile = parts[0] if len(parts) == 3 else "rectangle"
         survival_scan_table(engines, float(parts[-2]), [float(v) for v in parts[-1].split(",")], args.no_anchor, profile)
     if args.command_cycle:
-        variants = {"kv 500": {"servo_damping_nms": 500.0}} if args.kv500 else {}
-        command_cycle_table(engines, args.command_cycle, variants)
+        command_cycle_table(engines, args.command_cycle, kv500)
     if args.rigid_prediction:
         rigid_prediction_table(engines, args.rigid_prediction)
     if args.rigid_com:
-        variants = {"kv 500": {"servo_damping_nms": 500.0}} if args.kv500 else {}
-        if args.stiff_contact:
-            variants.update(STIFF_VARIANTS)
-        rigid_com_table(engines, args.rigid_com, variants)
+        rigid_com_table(engines, args.rigid_com, {**kv500, **(STIFF_VARIANTS if args.stiff_contact else {})})
     if args.inside_check:
         inside_table(engines, [c.strip() for c in args.inside_check.split(",")])
     if args.step_prediction:
-        variants = {"kv 500": {"servo_damping_nms": 500.0}} if args.kv500 else {}
-        step_prediction_table(engines, variants, args.step_prediction)
+        step_prediction_table(engines, kv500, args.step_prediction)
     if args.dither:
-        variants = {"kv 500": {"servo_damping_nms": 500.0}} if args.kv500 else {}
-        dither_table(engines, args.dither, ["xy".index(a.strip()) for a in args.axes.split(",")], args.walk, args, variants)
+        dither_table(engines, args.dither, ["xy".index(a.strip()) for a in args.axes.split(",")], args.walk, args, kv500)
 
 
 if __name__ == "__main__":

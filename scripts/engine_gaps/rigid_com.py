@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from engine_gaps.library import LIBRARY, force_step_run
+from engine_gaps.library import compare_scenario, sim_settings, step_per_newton
 from wholebody.analysis.com_split import com_split
 from wholebody.analysis.step_response import predict_rectangle
 
@@ -18,25 +18,16 @@ def rigid_com_run(engine: str, force_n: float, sim_overrides: dict | None = None
     max abs(CoM measured - reference)) per axis, its time, the same predicted from a ``force_n``
     step response of the measured CoM (the error before the push plus force x (s(t) - s(t - 0.1 s))),
     and the run's displacement at the peak split into the feet's motion and the joints' (:func:`com_split`)."""
-    from dataclasses import replace
-
     from wholebody.body.model import load_robot_model
-    from wholebody.scenario.loader import load_scenario
     from wholebody.scenario.runner import run_scenario
-    from wholebody.scenario.schema import scenario_to_dict, validate_scenario, with_engine
-    from wholebody.sim.engines import default_settings
 
-    settings = replace(default_settings(engine, 0.001), **sim_overrides) if sim_overrides else None
-    data = scenario_to_dict(load_scenario(LIBRARY / "compare_controllers.yaml"))
-    data["controller"] = "rigid"
-    ts = run_scenario(with_engine(validate_scenario(data), engine), sim_settings=settings).timeseries
+    settings = sim_settings(engine, sim_overrides)
+    ts = run_scenario(compare_scenario(engine, "rigid"), sim_settings=settings).timeseries
     err = ts["com_meas_m"][:, :2] - ts["com_ref_m"][:, :2]
     model = load_robot_model("talos")
     out = {}
     for axis, (k0, amp) in COMPARE_PUSHES.items():
-        base = force_step_run(engine, axis, 0.0, 1.0, 1.5, sim_overrides=sim_overrides, controller="rigid")
-        push = force_step_run(engine, axis, force_n, 1.0, 1.5, sim_overrides=sim_overrides, controller="rigid")
-        step = (push["com_meas_m"][1000:, axis] - base["com_meas_m"][1000:, axis]) / force_n
+        step = step_per_newton(engine, axis, force_n, ("com_meas_m",), 1.0, 1.5, sim_overrides, "rigid")["com_meas_m"]
         pred = err[k0 - 1, axis] + predict_rectangle(step, amp, 100, 400)
         win = err[k0:k0 + 400, axis]
         kr, kp = int(np.argmax(np.abs(win))), int(np.argmax(np.abs(pred)))

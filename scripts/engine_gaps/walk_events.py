@@ -4,9 +4,10 @@ from __future__ import annotations
 
 import numpy as np
 
-from engine_gaps.library import LIBRARY, WALKS
-from wholebody.analysis.contact_phases import rising_edges
-from wholebody.analysis.zmp_jumps import one_sample_jumps, running_median
+from engine_gaps.library import WALKS, library_scenario, sim_settings
+from wholebody.analysis.command_margin import command_margin_m
+from wholebody.analysis.contact_phases import touchdowns
+from wholebody.analysis.zmp_jumps import planar_jumps, running_median
 
 
 def walk_events(scenario: str, engine: str, controller: str | None = None, sim_overrides: dict | None = None) -> dict:
@@ -16,25 +17,21 @@ def walk_events(scenario: str, engine: str, controller: str | None = None, sim_o
     them; one-sample ZMP jumps (> :data:`JUMP_M`, either axis) over the run and within 0.3 s of the
     push start; the peak y error raw and of the :data:`MEDIAN_SAMPLES` running median; the min
     support margin and whether a jump lies within 3 samples of it."""
-    from dataclasses import replace
-
-    from wholebody.scenario.loader import load_scenario
     from wholebody.scenario.runner import run_scenario
-    from wholebody.scenario.schema import scenario_to_dict, validate_scenario, with_engine
-    from wholebody.sim.engines import default_settings
+    from wholebody.scenario.schema import scenario_to_dict, validate_scenario
 
-    sc = with_engine(load_scenario(LIBRARY / f"{scenario}.yaml"), engine)
+    sc = library_scenario(scenario, engine)
     if controller is not None:
         data = scenario_to_dict(sc)
         data["controller"] = controller
         sc = validate_scenario(data)
-    settings = replace(default_settings(engine, 0.001), **sim_overrides) if sim_overrides else None
+    settings = sim_settings(engine, sim_overrides)
     result = run_scenario(sc, sim_settings=settings)
     ts, s = result.timeseries, result.summary
     t = ts["time_s"]
     pushed = np.any(ts["push_force_n"] != 0.0, axis=1)
     k0 = int(np.flatnonzero(pushed)[0])
-    downs = np.sort(np.concatenate([rising_edges(ts["contact_left"]), rising_edges(ts["contact_right"])]))
+    downs = touchdowns(ts)
     d = ts["zmp_contacts_m"][:, :2] - ts["zmp_cmd_m"][:, :2]
     idx = np.flatnonzero(pushed)
     out = {"engine": engine, "fell": bool(s["fell"]), "touchdowns_s": t[downs]}
@@ -45,7 +42,7 @@ def walk_events(scenario: str, engine: str, controller: str | None = None, sim_o
         out[f"cmd_rms_{name}_mm"] = 1e3 * float(np.sqrt(np.mean(v ** 2)))
         out[f"top3_{name}"] = [(1e3 * float(v[j]), ms) for j, ms in zip(top, since)]
         out[f"cmd_rms_{name}_without_top3_mm"] = 1e3 * float(np.sqrt(np.mean(np.delete(v, top) ** 2)))
-    jumps = np.union1d(one_sample_jumps(ts["zmp_contacts_m"][:, 0]), one_sample_jumps(ts["zmp_contacts_m"][:, 1]))
+    jumps = planar_jumps(ts["zmp_contacts_m"])
     out["jumps_run"] = int(jumps.size)
     out["jumps_push"] = int(np.sum((jumps >= k0) & (jumps < k0 + 300)))
     ey = ts["zmp_contacts_m"][:, 1] - ts["zmp_ref_m"][:, 1]
@@ -65,13 +62,7 @@ def walk_events(scenario: str, engine: str, controller: str | None = None, sim_o
     mm = running_median(ts["support_margin_m"])
     out["median_min_margin_mm"] = 1e3 * float(np.nanmin(mm))
     # the min margin split: the commanded ZMP's margin in the same polygon, minus measured - commanded
-    from wholebody.gait.support_region import signed_margin
-
-    poly = ts["support_polygon_m"][km]
-    poly = poly[np.isfinite(poly[:, 0])]
-    u = ts["zmp_cmd_m"][km]
-    out["cmd_margin_at_min_mm"] = 1e3 * float(signed_margin((float(u[0]), float(u[1])), poly)) \
-        if np.all(np.isfinite(u)) and len(poly) >= 3 else float("nan")
+    out["cmd_margin_at_min_mm"] = 1e3 * command_margin_m(ts, km) if np.all(np.isfinite(ts["zmp_cmd_m"][km])) else float("nan")
     return out
 
 
