@@ -173,6 +173,14 @@ def test_landing_reference_changes_only_the_swings_of_a_delayed_walk():
     np.testing.assert_allclose(np.diff(left[100:160, 2]) / 1e-3, DEFAULT_LIFTOFF_SPEED_MPS, rtol=1e-9)
     with pytest.raises(ParameterError, match="controller_options.walk_landing_height_m"):
         WalkFeedforward(WalkFeedforwardConfig(walk_landing_height_m=0.002), 3, True, 1e-3).landing_reference(ref)
+    # a swing too short for the default ends: lowered to a quarter of it, the speeds kept
+    short = Ref(raw.n, {"left": raw.sole_position_m["left"].copy(), "right": raw.sole_position_m["right"]},
+                {"left": raw.in_contact["left"].copy(), "right": raw.in_contact["right"]})
+    short.in_contact["left"][160:700] = True  # a 60 ms swing (100-160)
+    short.sole_position_m["left"][160:] = short.sole_position_m["left"][160]
+    fast = WalkFeedforward(WalkFeedforwardConfig(), 3, True, 1e-3).landing_reference(short).sole_position_m["left"]
+    np.testing.assert_allclose(np.diff(fast[100:104, 2]) / 1e-3, DEFAULT_LIFTOFF_SPEED_MPS, rtol=1e-9)
+    np.testing.assert_allclose(np.diff(fast[157:161, 2]) / 1e-3, -DEFAULT_LANDING_SPEED_MPS, rtol=1e-9)
 
 
 def test_swing_roll_correction_integrates_the_measured_roll_and_decays_in_stance():

@@ -142,6 +142,7 @@ class WalkFeedforward:
         up_height = DEFAULT_LIFTOFF_HEIGHT_M if up_height is None else float(up_height)
         self.liftoff = (up_speed, up_height) if is_walking and up_speed > 0.0 and up_height > 0.0 else None
         self.dt_s = float(dt_s)
+        self._explicit_heights = (config.walk_landing_height_m is not None or config.walk_liftoff_height_m is not None)
         roll = config.walk_swing_roll_gain_per_s
         roll = (DEFAULT_SWING_ROLL_GAIN_PER_S if delayed else 0.0) if roll is None else float(roll)
         self.roll_gain_per_s = roll if is_walking else 0.0
@@ -151,10 +152,11 @@ class WalkFeedforward:
         self._double: bool | None = None
 
     def landing_reference(self, ref: Any) -> Any:
-        """``ref`` with every planned swing re-timed to end in a slow final descent
-        (:func:`~wholebody.gait.swing_foot.soft_landing`), or ``ref`` itself when off. A swing is a
-        run of samples with the foot out of contact in the plan; it ends at the next sample's sole
-        position (the touch-down)."""
+        """``ref`` with every planned swing re-timed to start with a slow rise and end in a slow
+        descent (:func:`~wholebody.gait.swing_foot.soft_landing`), or ``ref`` itself when off. A
+        swing is a run of samples with the foot out of contact in the plan; it ends at the next
+        sample's sole position (the touch-down). Where the default heights would take half a swing
+        or more they are lowered to take a quarter (same speeds); heights given explicitly must fit."""
         if self.landing is None and self.liftoff is None:
             return ref
         speed, height = self.landing or (1.0, 0.0)
@@ -168,11 +170,16 @@ class WalkFeedforward:
                 if k1 >= pos.shape[0]:  # a swing past the end of the run: no touch-down to soften
                     continue
                 duration = (k1 - k0) * self.dt_s
-                if height / speed + up_height / up_speed >= 0.5 * duration:
-                    raise ParameterError("controller_options.walk_landing_height_m",
-                                         f"the landing and lift-off ({height / speed + up_height / up_speed:.3f} s) "
-                                         f"must be shorter than half a swing ({duration:.3f} s)")
-                pos[k0:k1] = soft_landing(pos[k0:k1], pos[k1], duration, height, speed, up_height, up_speed)
+                ends_s = height / speed + up_height / up_speed
+                scale = 1.0
+                if ends_s >= 0.5 * duration:
+                    if self._explicit_heights:
+                        raise ParameterError("controller_options.walk_landing_height_m",
+                                             f"the landing and lift-off ({ends_s:.3f} s) must be shorter than "
+                                             f"half a swing ({duration:.3f} s)")
+                    scale = 0.25 * duration / ends_s  # the defaults on a short swing: lower, same speeds
+                pos[k0:k1] = soft_landing(pos[k0:k1], pos[k1], duration, scale * height, speed,
+                                          scale * up_height, up_speed)
             soles[side] = pos
         return replace(ref, sole_position_m=soles)
 
