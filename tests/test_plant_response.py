@@ -10,14 +10,15 @@ from scipy import signal
 
 from wholebody.analysis.box_creep import box_creep
 from wholebody.analysis.com_split import com_split
-from wholebody.analysis.contact_phases import rising_edges, support_phase_masks
+from wholebody.analysis.command_margin import command_margin_m
+from wholebody.analysis.contact_phases import falling_edges, rising_edges, support_phase_masks, touchdowns, true_runs
 from wholebody.analysis.creep import creep_law_fit, creep_law_predict, stance_creep
 from wholebody.analysis.foot_load import loaded_intervals, rms_by_load
 from wholebody.analysis.frequency_response import fit_sinusoids, frequency_response
 from wholebody.analysis.law_terms import law_terms
 from wholebody.analysis.multisine import FREQS_HZ, dither_signal
 from wholebody.analysis.step_response import predict_rectangle, rms_split
-from wholebody.analysis.zmp_jumps import command_cycle, one_sample_jumps, running_median
+from wholebody.analysis.zmp_jumps import command_cycle, one_sample_jumps, planar_jumps, running_median
 
 
 DT = 0.001
@@ -73,7 +74,11 @@ def test_rising_edges_and_support_phases():
     right = np.array([1, 1, 1, 1, 1, 0, 0, 1, 1, 1], dtype=bool)
     assert list(rising_edges(left)) == [4, 9]
     assert list(rising_edges(right)) == [7]
+    assert list(falling_edges(left)) == [2, 8]
+    assert [(int(a), int(b)) for a, b in true_runs(left)] == [(0, 2), (4, 8), (9, 10)]
+    assert true_runs(np.zeros(4, dtype=bool)) == []
     ts = {"time_s": np.arange(10) * DT, "contact_left": left, "contact_right": right}
+    assert list(touchdowns(ts)) == [4, 7, 9]
     ph = support_phase_masks(ts, 0.0)
     single, seg = ph["single"]
     assert list(np.flatnonzero(single)) == [2, 3, 5, 6, 8]
@@ -101,6 +106,9 @@ def test_one_sample_jumps_and_running_median_remove_a_rattle():
     z = smooth.copy()
     z[198:201] += 0.04
     assert list(one_sample_jumps(z)) == [198, 201]
+    planar = np.stack([np.zeros_like(z), z], axis=1)
+    planar[50, 0] = 0.02  # an x spike: jumps in and out at 50, 51
+    assert list(planar_jumps(planar)) == [50, 51, 198, 201]
     assert abs(np.max(z) - 0.09) < 1e-3
     assert abs(np.max(running_median(z)) - 0.05) < 5e-4
 
@@ -293,3 +301,13 @@ def test_the_script_dispatches_to_its_modes():
     for flag in ("--push-timing", "--walk-events", "--dither", "--step-prediction", "--rigid-com", "--creep-servo",
                  "--contact-ratios", "--walk-margin", "--unload-split", "--survival-scan", "--inside-check"):
         assert flag in out.stdout
+
+
+def test_command_margin_is_the_signed_distance_in_the_recorded_polygon():
+    """A 0.2 x 0.1 m support rectangle recorded with two NaN padding rows: a command 20 mm from its
+    nearest edge reads +0.02 m, one 10 mm outside -0.01 m (1e-15), a NaN command NaN."""
+    rect = np.array([[-0.1, -0.05], [0.1, -0.05], [0.1, 0.05], [-0.1, 0.05], [np.nan, np.nan], [np.nan, np.nan]])
+    ts = {"support_polygon_m": np.stack([rect] * 3), "zmp_cmd_m": np.array([[0.0, 0.03], [0.11, 0.0], [np.nan, np.nan]])}
+    assert abs(command_margin_m(ts, 0) - 0.02) < 1e-15
+    assert abs(command_margin_m(ts, 1) + 0.01) < 1e-15
+    assert np.isnan(command_margin_m(ts, 2))
