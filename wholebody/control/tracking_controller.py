@@ -219,12 +219,12 @@ class TrackingController:
         self.push_settings = push
         gains = self._gains
         if push is not None:
-            chosen = {"force_lead_x_s2": push.force_lead_s2[0], "force_lead_y_s2": push.force_lead_s2[1],
-                      "observer_order": push.observer_order}
-            if push.observer_cutoff_hz is not None:
-                chosen["observer_cutoff_hz"] = push.observer_cutoff_hz
+            chosen = {"force_lead_x_s2": push.force_lead_s2[0], "force_lead_y_s2": push.force_lead_s2[1]}
             gains = replace(gains, **{k: v for k, v in chosen.items() if k not in self._explicit})
         self._inner = ZmpInnerLoop(gains, params.mass_kg, params.omega0, self.dt_s, delay_samples)
+        if push is not None and push.observer_order != (1, 1) and not (
+                {"observer_order", "observer_cutoff_hz"} & self._explicit):
+            self._inner.set_axis_observer(push.observer_order, push.observer_cutoff_hz)
         self.delay_gains = delay_gains(design, context.actuator_lag_s,
                                        self._gains.k_z_per_s) if self._delay_schedule else None
         if self.delay_gains is not None:  # options given explicitly win over the schedule
@@ -240,6 +240,7 @@ class TrackingController:
         self._inner.reset(state.com_in_world_m, state.com_vel_in_world_mps)
         # walking with delay (:mod:`.walk_feedforward`): plan lead, double-support gain
         self.walk_feedforward = WalkFeedforward(self._walk_config, delay_samples, self._reference.is_walking, self.dt_s)
+        self._reference = self.walk_feedforward.landing_reference(self._reference)  # soft landings (with delay)
         self._inner.reference_com_m = self._reference.com_m[0].copy()
         config = self.contact_config
         if self._reference.is_walking and delay_samples == 0 and config.distribution.walk_unloading:
@@ -297,6 +298,7 @@ class TrackingController:
         walk = self.walk_feedforward
         if walk.active:
             walk.set_gains(inner, ref, k)
+        walk.update_roll(state, ref, k)
         try:
             out = inner.step(u_des, zmp, c, cd, polygon)
         except ParameterError:  # measured polygon degenerate (a foot tipping on an edge): use the plan
@@ -398,6 +400,7 @@ class TrackingController:
     def _targets(self, k: int, com_xy: np.ndarray, zmp_cmd: np.ndarray | None) -> BodyTargets:
         ref = self._reference
         soles = self.contact.sole_targets(k, ref)
+        soles = self.walk_feedforward.correct_soles(soles)
         return BodyTargets(
             com_in_world_m=np.array([com_xy[0], com_xy[1], ref.com_height_m]),
             left_sole_in_world=soles["left"],
