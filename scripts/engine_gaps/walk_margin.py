@@ -50,9 +50,10 @@ def walk_margin_table(engines: list[str], scenario: str = WALK, compare_at_s: tu
         weight_n = float(run.params.mass_kg * run.settings.gravity_mps2)
         plan = np.asarray(run.controller.planned_contact[side][:n], dtype=bool)
         planned_offs = falling_edges(plan)
-        j = int(planned_offs[planned_offs <= k_off][-1])
+        # the plan's lift-off nearest the contact's (a released foot can leave before its plan)
+        j = int(planned_offs[np.argmin(np.abs(planned_offs - k_off))])
         fz = ts[f"force_{side}_n"][:, 2]
-        k5 = j + int(np.flatnonzero(fz[j:] < 0.05 * weight_n)[0])
+        k5 = int(np.flatnonzero(fz[:k_off + 1] >= 0.05 * weight_n)[-1]) + 1  # below 5 % from here to the lift-off
         print(f"| {engine} | {t[k_off]:.3f} ({side}) | {1e3 * command_margin_m(ts, k_off):.1f} / {1e3 * cmin:.1f} | "
               f"{1e3 * ts['support_margin_m'][km]:.1f} ({t[km]:.3f}, {int(round(1e3 * (t[km] - t[k_off])))}) | "
               f"{1e3 * command_margin_m(ts, km):.1f} / {1e3 * (ts['zmp_contacts_m'][km, 1] - ts['zmp_cmd_m'][km, 1]):.1f} | {'; '.join(cells)} | "
