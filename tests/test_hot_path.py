@@ -554,13 +554,15 @@ def _grippers_inside(model, q0, rad):
     return q
 
 
-@pytest.mark.parametrize("tests", ["as built", "numpy"])
+@pytest.mark.parametrize("tests", ["compiled", "numpy"])  # numpy: the reference tests in the same logic
 def test_ik_without_active_limits_equals_the_solve_with_limits(tests, monkeypatch):
     from wholebody.body import ik as ik_module
     from wholebody.body.model import load_robot_model
 
     if tests == "numpy":
         monkeypatch.setattr(ik_module, "_limit_tests", lambda: (ik_module._joints_clear_numpy, ik_module._step_clear_numpy))
+    elif ik_module._limit_tests() is None:
+        pytest.skip("the compiled joint-limit tests are not built (pip install -e . or python setup.py build_ext --inplace)")
 
     model = load_robot_model()
     q0 = _grippers_inside(model, model.half_sitting, 0.01)
@@ -576,13 +578,15 @@ def test_ik_without_active_limits_equals_the_solve_with_limits(tests, monkeypatc
     assert ik.limit_solves == 0  # every step took the path without the limits
 
 
-@pytest.mark.parametrize("tests", ["as built", "numpy"])
+@pytest.mark.parametrize("tests", ["compiled", "numpy"])  # numpy: the reference tests in the same logic
 def test_ik_with_a_violated_limit_solves_again_with_the_limits(tests, monkeypatch):
     from wholebody.body import ik as ik_module
     from wholebody.body.model import load_robot_model
 
     if tests == "numpy":
         monkeypatch.setattr(ik_module, "_limit_tests", lambda: (ik_module._joints_clear_numpy, ik_module._step_clear_numpy))
+    elif ik_module._limit_tests() is None:
+        pytest.skip("the compiled joint-limit tests are not built (pip install -e . or python setup.py build_ext --inplace)")
 
     model = load_robot_model()
     q0 = _grippers_inside(model, model.half_sitting, 1e-3)
@@ -629,7 +633,7 @@ def test_compiled_joint_limit_tests_equal_the_numpy_ones():
     from wholebody.body import ik as ik_module
 
     compiled = ik_module._limit_tests()
-    if compiled[0] is ik_module._joints_clear_numpy:
+    if compiled is None:
         pytest.skip("the compiled joint-limit tests are not built (pip install -e . or python setup.py build_ext --inplace)")
     joints_clear, step_clear = compiled
     rng = np.random.default_rng(3)
@@ -655,3 +659,19 @@ def test_compiled_joint_limit_tests_equal_the_numpy_ones():
     assert answers == {(True, True), (True, False), (False, True), (False, False)}
     with pytest.raises(ValueError):
         joints_clear(np.zeros(n + 6), upper, lower, 0.0)
+
+
+def test_ik_without_the_compiled_limit_tests_solves_every_step_with_the_limits(monkeypatch):
+    from wholebody.body import ik as ik_module
+    from wholebody.body.model import load_robot_model
+
+    monkeypatch.setattr(ik_module, "_limit_tests", lambda: None)
+    model = load_robot_model()
+    q0 = _grippers_inside(model, model.half_sitting, 0.01)
+    ik, ref = _ik_pair(model, q0)
+    target = model.com(q0) + np.array([0.0, 0.02, -0.005])
+    for x in (ik, ref):
+        x.set_targets(com_in_world_m=target)
+    for _ in range(10):
+        assert np.array_equal(ik.solve(1), ref.solve(1))
+    assert (ik.limit_solves, ik.limit_resolves) == (10, 0)

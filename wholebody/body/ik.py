@@ -57,8 +57,10 @@ def _step_clear_numpy(q: np.ndarray, dq: np.ndarray, upper: np.ndarray, lower: n
     return bool((((upper - qj) - d) >= margin).all() and ((d + (qj - lower)) >= margin).all())
 
 
-def _limit_tests() -> tuple[Any, Any]:
-    """The compiled limit tests (setup.py builds them) or, missing or stale, the numpy ones."""
+def _limit_tests() -> tuple[Any, Any] | None:
+    """The compiled limit tests (setup.py builds them), or None when they are missing or stale:
+    then every step is solved with the limits (the two numpy tests cost more than the solve they
+    save, docs/engines.md; they stay the reference of what the compiled ones compute)."""
     import importlib
 
     try:
@@ -67,7 +69,7 @@ def _limit_tests() -> tuple[Any, Any]:
         compiled = None
     if compiled is not None and getattr(compiled, "KERNEL_VERSION", None) == KERNEL_VERSION:
         return compiled.joints_clear, compiled.step_clear
-    return _joints_clear_numpy, _step_clear_numpy
+    return None
 
 
 def _placo() -> Any:
@@ -134,7 +136,7 @@ class WholeBodyIK:
         self.solver.enable_velocity_limits(False)
         self._q_upper = np.array(self.robot.model.upperPositionLimit, dtype=float)[7:].copy()
         self._q_lower = np.array(self.robot.model.lowerPositionLimit, dtype=float)[7:].copy()
-        self._joints_clear, self._step_clear = _limit_tests()
+        self._limit_tests = _limit_tests()
         self.limit_solves = 0
         """Steps solved with the joint limits in the QP (a joint at a limit, or a resolve)."""
         self.limit_resolves = 0
@@ -159,17 +161,16 @@ class WholeBodyIK:
         when a joint starts within :data:`LIMIT_MARGIN_RAD` of one or the step without them comes
         that close (module docstring). PlaCo's kinematics stay those of the state before the step
         (``solve`` does not update them), as the second solve needs."""
-        robot, solver = self.robot, self.solver
-        q_before = np.array(robot.state.q, dtype=float)
-        if self._joints_clear(q_before, self._q_upper, self._q_lower, LIMIT_MARGIN_RAD):
+        robot, solver, tests = self.robot, self.solver, self._limit_tests
+        q_before = None if tests is None else np.array(robot.state.q, dtype=float)
+        if tests is not None and tests[0](q_before, self._q_upper, self._q_lower, LIMIT_MARGIN_RAD):
             try:
                 dq = solver.solve(True)
             except RuntimeError as exc:
                 if "QPError" not in str(exc):
                     raise
             else:
-                if self._step_clear(q_before, np.asarray(dq, dtype=float), self._q_upper, self._q_lower,
-                                    LIMIT_MARGIN_RAD):
+                if tests[1](q_before, np.asarray(dq, dtype=float), self._q_upper, self._q_lower, LIMIT_MARGIN_RAD):
                     return
                 self.limit_resolves += 1
             robot.state.q = q_before
