@@ -675,3 +675,81 @@ def test_ik_without_the_compiled_limit_tests_solves_every_step_with_the_limits(m
     for _ in range(10):
         assert np.array_equal(ik.solve(1), ref.solve(1))
     assert (ik.limit_solves, ik.limit_resolves) == (10, 0)
+
+
+def _inner_loop_kernel_inputs(rng, n):
+    """Random inputs of the inner loop's observe / integrate, a few NaN and inf among them."""
+    for i in range(n):
+        x = rng.normal(0.0, 0.1, 14).tolist()
+        if i % 23 == 0:
+            x[int(rng.integers(0, 14))] = (math.nan, math.inf, -math.inf)[i % 3]
+        yield x
+
+
+def test_compiled_inner_loop_kernels_equal_the_python_code():
+    """The compiled momentum observer and commanded-CoM integration (sixth speed pass,
+    ``_inner_loop_kernels.pyx``) give the Python functions' floats (==, NaN = NaN), every observer
+    order per axis and with the ZMP servo on and off."""
+    compiled = pytest.importorskip("wholebody.control._inner_loop_kernels")
+    from wholebody.control import inner_loop
+
+    assert compiled.KERNEL_VERSION == inner_loop.KERNEL_VERSION
+    assert inner_loop._OBSERVE is compiled.observe and inner_loop._INTEGRATE is compiled.integrate
+
+    def same(a, b):
+        return all(x == y or (math.isnan(x) and math.isnan(y)) for x, y in zip(a, b, strict=True))
+
+    rng = np.random.default_rng(11)
+    orders = ((1, 1), (2, 2), (1, 2), (2, 1))
+    for i, x in enumerate(_inner_loop_kernel_inputs(rng, 4000)):
+        o0, o1 = orders[i % 4]
+        a0, a1 = rng.uniform(0.01, 1.0, 2).tolist()
+        args = (*x[:12], o0, o1, a0, a1, 12.96 * (1.0 + x[12]), 90.27, 1e-3)
+        assert same(compiled.observe(*args), inner_loop._observe_floats(*args))
+        servo = bool(i % 5)
+        kp0, kp1, kd0, kd1 = rng.uniform(0.0, 40.0, 4).tolist()
+        args = (*x[:8], 12.96, 1e-3, 90.27, servo, x[8], x[9], kp0, kp1, kd0, kd1)
+        assert same(compiled.integrate(*args), inner_loop._integrate_floats(*args))
+
+
+def test_inner_loop_without_the_compiled_kernels_gives_the_same_run(monkeypatch):
+    """The inner loop on its Python functions (the extension missing or stale) against the
+    compiled ones: the same commanded CoM, velocity and f_hat, step by step (==), with the
+    second-order observer on one axis and a few NaN ZMPs."""
+    pytest.importorskip("wholebody.control._inner_loop_kernels")
+    from wholebody.control import inner_loop
+
+    def run():
+        rng = np.random.default_rng(12)
+        loop = inner_loop.ZmpInnerLoop(inner_loop.InnerLoopGains(), 90.27, 3.6, 1e-3)
+        loop.set_axis_observer((1, 2), (None, 20.0))
+        loop.reset(np.zeros(2), np.zeros(2))
+        square = np.array([[0.1, 0.1], [-0.1, 0.1], [-0.1, -0.1], [0.1, -0.1]])
+        rows = []
+        for k in range(300):
+            p = rng.normal(0.0, 0.03, 2) if k % 37 else np.array([math.nan, math.nan])
+            c, cd, u = rng.normal(0.0, 0.02, 2), rng.normal(0.0, 0.1, 2), rng.normal(0.0, 0.03, 2)
+            out = loop.step(u, p, c, cd, square, yield_to_force=bool(k % 7))
+            rows.append(np.concatenate([out.com_cmd_in_world_m, out.com_vel_cmd_in_world_mps,
+                                        out.force_hat_in_world_n, loop._f_stage]))
+        return np.array(rows)
+
+    fast = run()
+    monkeypatch.setattr(inner_loop, "_OBSERVE", inner_loop._observe_floats)
+    monkeypatch.setattr(inner_loop, "_INTEGRATE", inner_loop._integrate_floats)
+    slow = run()
+    assert np.array_equal(fast, slow) and np.any(fast[:, 4:] != 0.0)
+
+
+def test_a_stale_compiled_inner_loop_is_not_used(monkeypatch):
+    """A compiled inner loop of another KERNEL_VERSION (or none): the Python functions run."""
+    import sys
+    import types
+
+    from wholebody.control import inner_loop
+
+    monkeypatch.setitem(sys.modules, "wholebody.control._inner_loop_kernels",
+                        types.SimpleNamespace(KERNEL_VERSION=-1, observe=None, integrate=None))
+    assert inner_loop._kernels() == (inner_loop._observe_floats, inner_loop._integrate_floats)
+    monkeypatch.setitem(sys.modules, "wholebody.control._inner_loop_kernels", None)  # import fails
+    assert inner_loop._kernels() == (inner_loop._observe_floats, inner_loop._integrate_floats)

@@ -250,27 +250,21 @@ class ZmpInnerLoop:
         p0, p1 = p.tolist()
         if self._cd_prev is not None and math.isfinite(p0) and math.isfinite(p1):  # np.all(np.isfinite(p)), on floats
             # per axis on floats, the operations of the 2-vector expressions
-            #   cdd = (cd - cd_prev) / T, f_raw = m (w0^2 (p - c) + cdd), f_hat += alpha (f_raw - f_hat)
+            #   cdd = (cd - cd_prev) / T, f_raw = m (w2 (p - c) + cdd), f_hat += alpha (f_raw - f_hat)
             (v0, v1), (q0, q1) = cd.tolist(), self._cd_prev.tolist()
             c0, c1 = np.asarray(com_meas_m, dtype=float)[:2].tolist()
-            (h0, h1), dt, w2, m, a = self.f_hat.tolist(), self.dt_s, self.omega0**2, self.mass_kg, self._alpha
-            r0 = m * (w2 * (p0 - c0) + (v0 - q0) / dt)
-            r1 = m * (w2 * (p1 - c1) + (v1 - q1) / dt)
+            h0, h1 = self.f_hat.tolist()
             if self._axis_observer is not None:  # per axis (order, alpha): set_axis_observer
                 (o0, a0), (o1, a1) = self._axis_observer
-                s0, s1 = self._f_stage.tolist()
-                if o0 == 2:
-                    r0 = s0 = s0 + a0 * (r0 - s0)
-                if o1 == 2:
-                    r1 = s1 = s1 + a1 * (r1 - s1)
+            else:  # order 2: a first stage before the low-pass into f_hat
+                o0 = o1 = self.gains.observer_order
+                a0 = a1 = self._alpha
+            s0, s1 = self._f_stage.tolist() if 2 in (o0, o1) else (0.0, 0.0)
+            h0, h1, s0, s1 = _OBSERVE(p0, p1, c0, c1, v0, v1, q0, q1, h0, h1, s0, s1, o0, o1, a0, a1,
+                                      self.omega0**2, self.mass_kg, self.dt_s)
+            if 2 in (o0, o1):
                 self._f_stage = np.array((s0, s1))
-                self.f_hat = np.array((h0 + a0 * (r0 - h0), h1 + a1 * (r1 - h1)))
-            else:
-                if self.gains.observer_order == 2:  # a first stage before the low-pass into f_hat
-                    s0, s1 = self._f_stage.tolist()
-                    r0, r1 = s0 + a * (r0 - s0), s1 + a * (r1 - s1)
-                    self._f_stage = np.array((r0, r1))
-                self.f_hat = np.array((h0 + a * (r0 - h0), h1 + a * (r1 - h1)))
+            self.f_hat = np.array((h0, h1))
         self._cd_prev = cd.copy()
         return self.f_hat.copy()
 
@@ -346,25 +340,23 @@ class ZmpInnerLoop:
             # per axis on floats: the operations of the 2-vector expressions
             #   cdd = w0^2 (c_cmd - u) + f / m [+ k_zmp w0^2 e_p], cd += T cdd, c += T (cd + k_z e_p)
             # in the same order (numpy's elementwise float64 arithmetic is IEEE, as Python's)
-            w2, dt, mass = self.omega0**2, self.dt_s, self.mass_kg
             f0, f1 = f_hat.tolist() if yield_to_force else (0.0, 0.0)
             c0, c1 = self.c_cmd.tolist()
             v0, v1 = self.cd_cmd.tolist()
             u0, u1 = u.tolist()
-            a0, a1 = w2 * (c0 - u0) + f0 / mass, w2 * (c1 - u1) + f1 / mass
             p0, p1 = p.tolist()
-            if math.isfinite(p0) and math.isfinite(p1):  # no contact (both feet off the floor): LIPM alone
+            servo = math.isfinite(p0) and math.isfinite(p1)  # no contact (both feet off the floor): LIPM alone
+            if servo:
                 um0, um1 = self._u_at_measurement(u).tolist()
                 e0, e1 = p0 - um0, p1 - um1
                 kp0, kp1 = _pair(self.k_zmp)
                 kd0, kd1 = _pair(self.k_z)
-                a0, a1 = a0 + kp0 * w2 * e0, a1 + kp1 * w2 * e1
-                d0, d1 = kd0 * e0, kd1 * e1
             else:
-                d0 = d1 = 0.0
-            v0, v1 = v0 + dt * a0, v1 + dt * a1
+                e0 = e1 = kp0 = kp1 = kd0 = kd1 = 0.0
+            v0, v1, c0, c1 = _INTEGRATE(c0, c1, v0, v1, u0, u1, f0, f1, self.omega0**2, self.dt_s, self.mass_kg,
+                                        servo, e0, e1, kp0, kp1, kd0, kd1)
             self.cd_cmd = np.array((v0, v1))
-            self.c_cmd = np.array((c0 + dt * (v0 + d0), c1 + dt * (v1 + d1)))
+            self.c_cmd = np.array((c0, c1))
         com_target = self.c_cmd.copy()
         if self.actuator_lead_s > 0.0:
             com_target = com_target + self.actuator_lead_s * self.cd_cmd
@@ -383,6 +375,61 @@ class ZmpInnerLoop:
             guard_active=bool(guard),
             capturing=bool(capturing),
         )
+
+
+def _observe_floats(p0: float, p1: float, c0: float, c1: float, v0: float, v1: float, q0: float, q1: float,
+                    h0: float, h1: float, s0: float, s1: float, o0: int, o1: int, a0: float, a1: float,
+                    w2: float, m: float, dt: float) -> tuple[float, float, float, float]:
+    """One update of the momentum observer per axis (the module docstring's f_hat): f_raw =
+    m (w2 (p - c) + (v - v_prev) / T) with w2 = omega0^2; order 2 (``o``) passes it through the
+    first stage s += a (f_raw - s) first; then f_hat += a (f_raw - f_hat). Returns (f_hat x,
+    f_hat y, stage x, stage y). The reference of the compiled ``observe``
+    (``_inner_loop_kernels.pyx``): the same operations in the same order."""
+    r0 = m * (w2 * (p0 - c0) + (v0 - q0) / dt)
+    r1 = m * (w2 * (p1 - c1) + (v1 - q1) / dt)
+    if o0 == 2:
+        r0 = s0 = s0 + a0 * (r0 - s0)
+    if o1 == 2:
+        r1 = s1 = s1 + a1 * (r1 - s1)
+    return h0 + a0 * (r0 - h0), h1 + a1 * (r1 - h1), s0, s1
+
+
+def _integrate_floats(c0: float, c1: float, v0: float, v1: float, u0: float, u1: float, f0: float, f1: float,
+                      w2: float, dt: float, mass: float, servo: bool, e0: float, e1: float,
+                      kp0: float, kp1: float, kd0: float, kd1: float) -> tuple[float, float, float, float]:
+    """One period T of the commanded CoM (module docstring): cdd = w2 (c - u) + f / m
+    [+ k_zmp w2 e], cd += T cdd, c += T (cd [+ k_z e]); the bracketed terms only with ``servo``
+    (a finite measured ZMP, e = p_meas - u). Returns (cd x, cd y, c x, c y). The reference of the
+    compiled ``integrate`` (``_inner_loop_kernels.pyx``): the same operations in the same order."""
+    a0, a1 = w2 * (c0 - u0) + f0 / mass, w2 * (c1 - u1) + f1 / mass
+    if servo:
+        a0, a1 = a0 + kp0 * w2 * e0, a1 + kp1 * w2 * e1
+        d0, d1 = kd0 * e0, kd1 * e1
+    else:
+        d0 = d1 = 0.0
+    v0, v1 = v0 + dt * a0, v1 + dt * a1
+    return v0, v1, c0 + dt * (v0 + d0), c1 + dt * (v1 + d1)
+
+
+KERNEL_VERSION = 1
+"""The version of :mod:`wholebody.control._inner_loop_kernels` this code was written for."""
+
+
+def _kernels() -> tuple[Any, Any]:
+    """(observe, integrate): the compiled ones (setup.py builds them), or the Python functions
+    above when they are missing or stale (the same numbers)."""
+    import importlib
+
+    try:
+        compiled = importlib.import_module(f"{__package__}._inner_loop_kernels")
+    except ImportError:
+        compiled = None
+    if compiled is not None and getattr(compiled, "KERNEL_VERSION", None) == KERNEL_VERSION:
+        return compiled.observe, compiled.integrate
+    return _observe_floats, _integrate_floats
+
+
+_OBSERVE, _INTEGRATE = _kernels()
 
 
 def _pair(gain: Any) -> tuple[float, float]:
