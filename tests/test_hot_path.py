@@ -695,6 +695,7 @@ def test_compiled_inner_loop_kernels_equal_the_python_code():
 
     assert compiled.KERNEL_VERSION == inner_loop.KERNEL_VERSION
     assert inner_loop._OBSERVE is compiled.observe and inner_loop._INTEGRATE is compiled.integrate
+    assert inner_loop._UNCLAMPED_STEP is compiled.unclamped_step
 
     def same(a, b):
         return all(x == y or (math.isnan(x) and math.isnan(y)) for x, y in zip(a, b, strict=True))
@@ -710,6 +711,68 @@ def test_compiled_inner_loop_kernels_equal_the_python_code():
         kp0, kp1, kd0, kd1 = rng.uniform(0.0, 40.0, 4).tolist()
         args = (*x[:8], 12.96, 1e-3, 90.27, servo, x[8], x[9], kp0, kp1, kd0, kd1)
         assert same(compiled.integrate(*args), inner_loop._integrate_floats(*args))
+
+
+def test_compiled_unclamped_inner_loop_step_equals_the_python_code():
+    """The compiled common inner-loop step (u inside the shrunk polygon) gives the Python
+    function's floats (==, NaN = NaN) and the same None where u must be clamped: points inside,
+    outside, on an edge and NaN, observer orders 1 and 2, with and without the previous velocity."""
+    compiled = pytest.importorskip("wholebody.control._inner_loop_kernels")
+    from wholebody.control import inner_loop
+    from wholebody.gait.support_region import _edges_of
+
+    square = np.array([[0.1, 0.1], [-0.1, 0.1], [-0.1, -0.1], [0.1, -0.1]])
+    square.setflags(write=False)
+    edges = _edges_of(square)
+    rng = np.random.default_rng(13)
+    results = {"none": 0, "step": 0}
+    for i, x in enumerate(_inner_loop_kernel_inputs(rng, 4000)):
+        u0, u1 = rng.uniform(-0.13, 0.13, 2).tolist()
+        if i % 50 == 0:
+            u0 = 0.1  # on the edge x = 0.1
+        if i % 97 == 0:
+            u1 = math.nan
+        o = (1, 2)[i % 2]
+        args = (u0, u1, edges, *x[:6], bool(i % 3), *x[6:12], o, 2 if i % 4 else 1, 0.2, 0.3, *x[12:14],
+                *rng.normal(0.0, 0.1, 2).tolist(),
+                bool(i % 7), 32.0, 30.0, 2.0, 1.5, 12.96, 90.27, 1e-3)
+        got, want = compiled.unclamped_step(*args), inner_loop._unclamped_step_floats(*args)
+        if want is None:
+            assert got is None
+            results["none"] += 1
+        else:
+            assert got is not None and all(a == b or (math.isnan(a) and math.isnan(b)) for a, b in zip(got, want, strict=True))
+            results["step"] += 1
+    assert min(results.values()) > 500
+
+
+def test_unclamped_inner_loop_step_equals_the_general_step():
+    """ZmpInnerLoop.step's common path (u not clamped, no guard, no delay: sixth speed pass) gives
+    the general path's output and state (==): twin loops, one with the common path cut off, on
+    random inputs where u is sometimes clamped and the ZMP sometimes lost."""
+    from wholebody.control import inner_loop
+
+    loop, twin = (inner_loop.ZmpInnerLoop(inner_loop.InnerLoopGains(actuator_lead_s=0.01), 90.27, 3.6, 1e-3)
+                  for _ in range(2))
+    twin._unclamped_step = lambda *a: None  # the general path only
+    for lp in (loop, twin):
+        lp.set_axis_observer((2, 1), (25.0, None))
+        lp.reset(np.zeros(2), np.zeros(2))
+    square = np.array([[0.1, 0.1], [-0.1, 0.1], [-0.1, -0.1], [0.1, -0.1]])
+    rng = np.random.default_rng(14)
+    clamped = 0
+    for k in range(400):
+        p = rng.normal(0.0, 0.03, 2) if k % 37 else np.array([math.nan, math.nan])
+        c, cd, u = rng.normal(0.0, 0.02, 2), rng.normal(0.0, 0.1, 2), rng.normal(0.0, 0.06, 2)
+        a, b = (lp.step(u, p, c, cd, square, yield_to_force=bool(k % 5)) for lp in (loop, twin))
+        clamped += b.saturated
+        for name in ("com_cmd_in_world_m", "com_vel_cmd_in_world_mps", "zmp_cmd_in_world_m", "force_hat_in_world_n"):
+            assert np.array_equal(getattr(a, name), getattr(b, name)), name
+        assert (a.saturated, a.guard_active, a.capturing) == (b.saturated, b.guard_active, b.capturing)
+        for name in ("c_cmd", "cd_cmd", "f_hat", "_f_stage", "_cd_prev"):
+            assert np.array_equal(getattr(loop, name), getattr(twin, name)), name
+        assert loop._time_s == twin._time_s
+    assert 50 < clamped < 350
 
 
 def test_inner_loop_without_the_compiled_kernels_gives_the_same_run(monkeypatch):
@@ -737,6 +800,7 @@ def test_inner_loop_without_the_compiled_kernels_gives_the_same_run(monkeypatch)
     fast = run()
     monkeypatch.setattr(inner_loop, "_OBSERVE", inner_loop._observe_floats)
     monkeypatch.setattr(inner_loop, "_INTEGRATE", inner_loop._integrate_floats)
+    monkeypatch.setattr(inner_loop, "_UNCLAMPED_STEP", inner_loop._unclamped_step_floats)
     slow = run()
     assert np.array_equal(fast, slow) and np.any(fast[:, 4:] != 0.0)
 
@@ -749,7 +813,9 @@ def test_a_stale_compiled_inner_loop_is_not_used(monkeypatch):
     from wholebody.control import inner_loop
 
     monkeypatch.setitem(sys.modules, "wholebody.control._inner_loop_kernels",
-                        types.SimpleNamespace(KERNEL_VERSION=-1, observe=None, integrate=None))
-    assert inner_loop._kernels() == (inner_loop._observe_floats, inner_loop._integrate_floats)
+                        types.SimpleNamespace(KERNEL_VERSION=-1, observe=None, integrate=None,
+                                              unclamped_step=None))
+    python = (inner_loop._observe_floats, inner_loop._integrate_floats, inner_loop._unclamped_step_floats)
+    assert inner_loop._kernels() == python
     monkeypatch.setitem(sys.modules, "wholebody.control._inner_loop_kernels", None)  # import fails
-    assert inner_loop._kernels() == (inner_loop._observe_floats, inner_loop._integrate_floats)
+    assert inner_loop._kernels() == python

@@ -279,6 +279,56 @@ class ZmpInnerLoop:
             self._u_sent.pop(0)
         return self._u_sent[0]
 
+    def _unclamped_step(self, u_des: np.ndarray, zmp_meas_m: np.ndarray, com_meas_m: np.ndarray,
+                        com_vel_meas_mps: np.ndarray, hull: np.ndarray, yield_to_force: bool) -> InnerLoopOutput | None:
+        """:meth:`step` where u needs no clamp, without a guard, push-force lead or delayed u (the
+        common step), on floats (:func:`_unclamped_step_floats` or its compiled twin): the same
+        numbers and state as the general path; None (nothing changed) when u must be clamped."""
+        edges = polygon._edges_of(hull)  # hull: read-only (cached)
+        if edges is None:
+            return None
+        u0, u1 = u_des.tolist()
+        p0, p1 = np.asarray(zmp_meas_m, dtype=float)[:2].tolist()
+        c0, c1 = np.asarray(com_meas_m, dtype=float)[:2].tolist()
+        cd = np.asarray(com_vel_meas_mps, dtype=float)[:2]
+        v0, v1 = cd.tolist()
+        prev = self._cd_prev
+        q0, q1 = (0.0, 0.0) if prev is None else prev.tolist()
+        h0, h1 = self.f_hat.tolist()
+        if self._axis_observer is not None:
+            (o0, a0), (o1, a1) = self._axis_observer
+        else:
+            o0 = o1 = self.gains.observer_order
+            a0 = a1 = self._alpha
+        s0, s1 = self._f_stage.tolist()
+        cc0, cc1 = self.c_cmd.tolist()
+        cv0, cv1 = self.cd_cmd.tolist()
+        kp0, kp1 = _pair(self.k_zmp)
+        kd0, kd1 = _pair(self.k_z)
+        r = _UNCLAMPED_STEP(u0, u1, edges, p0, p1, c0, c1, v0, v1, prev is not None, q0, q1, h0, h1, s0, s1,
+                            o0, o1, a0, a1, cc0, cc1, cv0, cv1, yield_to_force, kp0, kp1, kd0, kd1,
+                            self.omega0**2, self.mass_kg, self.dt_s)
+        if r is None:
+            return None
+        h0, h1, s0, s1, cv0, cv1, cc0, cc1 = r
+        if 2 in (o0, o1):
+            self._f_stage = np.array((s0, s1))
+        self.f_hat = np.array((h0, h1))
+        self._cd_prev = cd.copy()
+        self._time_s += self.dt_s
+        self.cd_cmd = np.array((cv0, cv1))
+        self.c_cmd = np.array((cc0, cc1))
+        com_target = self.c_cmd.copy()
+        if self.actuator_lead_s > 0.0:
+            com_target = com_target + self.actuator_lead_s * self.cd_cmd
+        return InnerLoopOutput(
+            com_cmd_in_world_m=com_target,
+            com_vel_cmd_in_world_mps=self.cd_cmd.copy(),
+            zmp_cmd_in_world_m=u_des.copy(),
+            force_hat_in_world_n=self.f_hat.copy(),
+            saturated=False,
+        )
+
     def step(
         self,
         zmp_des_m: np.ndarray,
@@ -296,6 +346,11 @@ class ZmpInnerLoop:
         """
         hull = self.hull(support_polygon_m, self.gains.support_margin_m)  # shrunk_support
         u_des = np.asarray(zmp_des_m, dtype=float)[:2]
+        if (self.gains.guard == "none" and self.force_observer is None and self._guard_until_s == -math.inf
+                and (self.delay_samples == 0 or not self.gains.align_zmp_error)):
+            out = self._unclamped_step(u_des, zmp_meas_m, com_meas_m, com_vel_meas_mps, hull, yield_to_force)
+            if out is not None:
+                return out
         u, saturated = polygon.clamp(u_des, hull)
         # the measured DCM xi = c + c_dot/omega0: the point the ZMP must reach to stop the CoM
         # if the force ended now (computed only where it is used)
@@ -411,12 +466,39 @@ def _integrate_floats(c0: float, c1: float, v0: float, v1: float, u0: float, u1:
     return v0, v1, c0 + dt * (v0 + d0), c1 + dt * (v1 + d1)
 
 
-KERNEL_VERSION = 1
+def _unclamped_step_floats(u0: float, u1: float, edges: list, p0: float, p1: float, c0: float, c1: float,
+                           v0: float, v1: float, have_prev: bool, q0: float, q1: float, h0: float, h1: float,
+                           s0: float, s1: float, o0: int, o1: int, a0: float, a1: float, cc0: float, cc1: float,
+                           cv0: float, cv1: float, yield_to_force: bool, kp0: float, kp1: float, kd0: float,
+                           kd1: float, w2: float, m: float, dt: float) -> tuple | None:
+    """One period of :meth:`ZmpInnerLoop.step` on floats where u = (u0, u1) needs no clamp: the
+    shrunk polygon's ``edges`` (:func:`~wholebody.gait.support_region._edges_of`: 3 or more) have
+    u on no edge's outer side (the inside test of ``signed_margin``, so clamp keeps u) and u is not
+    NaN; then :func:`_observe_floats` (with a previous CoM velocity ``q``, ``have_prev``, and a finite
+    measured ZMP p) and :func:`_integrate_floats` with e = p - u (no delayed u). None when u is
+    not inside (the caller clamps). Returns (f_hat x, f_hat y, stage x, stage y, cd_cmd x,
+    cd_cmd y, c_cmd x, c_cmd y). The reference of the compiled ``unclamped_step``."""
+    if len(edges) < 3 or math.isnan(u0) or math.isnan(u1):
+        return None
+    for ax, ay, ex, ey, length in edges:
+        if (ex * (u1 - ay) - ey * (u0 - ax)) / length < 0:
+            return None
+    finite = math.isfinite(p0) and math.isfinite(p1)
+    if have_prev and finite:
+        h0, h1, s0, s1 = _observe_floats(p0, p1, c0, c1, v0, v1, q0, q1, h0, h1, s0, s1, o0, o1, a0, a1, w2, m, dt)
+    f0, f1 = (h0, h1) if yield_to_force else (0.0, 0.0)
+    e0, e1 = (p0 - u0, p1 - u1) if finite else (0.0, 0.0)
+    cv0, cv1, cc0, cc1 = _integrate_floats(cc0, cc1, cv0, cv1, u0, u1, f0, f1, w2, dt, m, finite, e0, e1,
+                                           kp0, kp1, kd0, kd1)
+    return h0, h1, s0, s1, cv0, cv1, cc0, cc1
+
+
+KERNEL_VERSION = 2
 """The version of :mod:`wholebody.control._inner_loop_kernels` this code was written for."""
 
 
-def _kernels() -> tuple[Any, Any]:
-    """(observe, integrate): the compiled ones (setup.py builds them), or the Python functions
+def _kernels() -> tuple[Any, Any, Any]:
+    """(observe, integrate, unclamped_step): the compiled ones (setup.py builds them), or the Python functions
     above when they are missing or stale (the same numbers)."""
     import importlib
 
@@ -425,11 +507,11 @@ def _kernels() -> tuple[Any, Any]:
     except ImportError:
         compiled = None
     if compiled is not None and getattr(compiled, "KERNEL_VERSION", None) == KERNEL_VERSION:
-        return compiled.observe, compiled.integrate
-    return _observe_floats, _integrate_floats
+        return compiled.observe, compiled.integrate, compiled.unclamped_step
+    return _observe_floats, _integrate_floats, _unclamped_step_floats
 
 
-_OBSERVE, _INTEGRATE = _kernels()
+_OBSERVE, _INTEGRATE, _UNCLAMPED_STEP = _kernels()
 
 
 def _pair(gain: Any) -> tuple[float, float]:
