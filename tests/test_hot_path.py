@@ -819,3 +819,31 @@ def test_a_stale_compiled_inner_loop_is_not_used(monkeypatch):
     assert inner_loop._kernels() == python
     monkeypatch.setitem(sys.modules, "wholebody.control._inner_loop_kernels", None)  # import fails
     assert inner_loop._kernels() == python
+
+
+def test_compiled_inside_margin_equals_the_python_signed_margin():
+    """The compiled inside test of signed_margin (sixth speed pass, ``gait/_support_margin.pyx``)
+    gives ``_signed_margin_edges``' value (==) wherever it answers, None exactly where the point is
+    outside or NaN (then the Python code answers); and signed_margin itself equals the plain
+    polygon code on a read-only polygon with and without the kernel."""
+    compiled = pytest.importorskip("wholebody.gait._support_margin")
+    from wholebody.gait import support_region as sr
+
+    assert sr._INSIDE_MARGIN is compiled.inside_margin and compiled.KERNEL_VERSION == sr.KERNEL_VERSION
+    rng = np.random.default_rng(15)
+    answered = outside = 0
+    for _ in range(100):
+        poly = sr.convex_hull(rng.uniform(-0.2, 0.2, (8, 2)))
+        poly.setflags(write=False)
+        edges = sr._edges_of(poly)
+        for px, py in rng.uniform(-0.25, 0.25, (40, 2)).tolist() + [(math.nan, 0.0), (0.0, math.inf)]:
+            got, want = compiled.inside_margin(px, py, edges), sr._signed_margin_edges(px, py, edges)
+            if got is None:
+                assert math.isnan(want) or want < 0.0 or math.isinf(py)
+                outside += 1
+            else:
+                assert got == want and want >= 0.0
+                answered += 1
+            plain = sr._signed_margin(px, py, poly.tolist())
+            assert sr.signed_margin((px, py), poly) == plain or (math.isnan(plain) and math.isnan(sr.signed_margin((px, py), poly)))
+    assert answered > 500 and outside > 500

@@ -9,6 +9,7 @@ strictly inside (u is clamped to the polygon shrunk by a safety margin). Vertice
 from __future__ import annotations
 
 import math
+from typing import Any
 
 import numpy as np
 
@@ -59,6 +60,10 @@ def signed_margin(point: tuple[float, float], polygon: np.ndarray) -> float:
         if not polygon.flags.writeable:  # a read-only polygon (the controller's hulls): its edges once
             edges = _edges_of(polygon)
             if edges is not None:
+                if _INSIDE_MARGIN is not None:  # compiled: the inside case (the common one) in C
+                    margin = _INSIDE_MARGIN(px, py, edges)
+                    if margin is not None:
+                        return margin
                 return _signed_margin_edges(px, py, edges)
         try:  # on Python floats: the same values and operations, without numpy's per-scalar cost
             return _signed_margin(px, py, polygon.tolist())
@@ -66,6 +71,24 @@ def signed_margin(point: tuple[float, float], polygon: np.ndarray) -> float:
             pass
     return _signed_margin(px, py, polygon)
 
+
+KERNEL_VERSION = 1
+"""The version of :mod:`wholebody.gait._support_margin` this code was written for."""
+
+
+def _inside_margin_kernel() -> Any:
+    """The compiled inside test (setup.py builds it), or None when missing or stale: then
+    :func:`_signed_margin_edges` alone answers (the same numbers)."""
+    import importlib
+
+    try:
+        compiled = importlib.import_module(f"{__package__}._support_margin")
+    except ImportError:
+        return None
+    return compiled.inside_margin if getattr(compiled, "KERNEL_VERSION", None) == KERNEL_VERSION else None
+
+
+_INSIDE_MARGIN = _inside_margin_kernel()
 
 _EDGE_CACHE: dict[int, tuple] = {}
 """id -> (read-only polygon, its edges (ax, ay, ex, ey, length)); the polygon is kept so its id
