@@ -554,13 +554,15 @@ def _grippers_inside(model, q0, rad):
     return q
 
 
-@pytest.mark.parametrize("tests", ["as built", "numpy"])
+@pytest.mark.parametrize("tests", ["compiled", "numpy"])  # numpy: the reference tests in the same logic
 def test_ik_without_active_limits_equals_the_solve_with_limits(tests, monkeypatch):
     from wholebody.body import ik as ik_module
     from wholebody.body.model import load_robot_model
 
     if tests == "numpy":
         monkeypatch.setattr(ik_module, "_limit_tests", lambda: (ik_module._joints_clear_numpy, ik_module._step_clear_numpy))
+    elif ik_module._limit_tests() is None:
+        pytest.skip("the compiled joint-limit tests are not built (pip install -e . or python setup.py build_ext --inplace)")
 
     model = load_robot_model()
     q0 = _grippers_inside(model, model.half_sitting, 0.01)
@@ -576,13 +578,15 @@ def test_ik_without_active_limits_equals_the_solve_with_limits(tests, monkeypatc
     assert ik.limit_solves == 0  # every step took the path without the limits
 
 
-@pytest.mark.parametrize("tests", ["as built", "numpy"])
+@pytest.mark.parametrize("tests", ["compiled", "numpy"])  # numpy: the reference tests in the same logic
 def test_ik_with_a_violated_limit_solves_again_with_the_limits(tests, monkeypatch):
     from wholebody.body import ik as ik_module
     from wholebody.body.model import load_robot_model
 
     if tests == "numpy":
         monkeypatch.setattr(ik_module, "_limit_tests", lambda: (ik_module._joints_clear_numpy, ik_module._step_clear_numpy))
+    elif ik_module._limit_tests() is None:
+        pytest.skip("the compiled joint-limit tests are not built (pip install -e . or python setup.py build_ext --inplace)")
 
     model = load_robot_model()
     q0 = _grippers_inside(model, model.half_sitting, 1e-3)
@@ -629,7 +633,7 @@ def test_compiled_joint_limit_tests_equal_the_numpy_ones():
     from wholebody.body import ik as ik_module
 
     compiled = ik_module._limit_tests()
-    if compiled[0] is ik_module._joints_clear_numpy:
+    if compiled is None:
         pytest.skip("the compiled joint-limit tests are not built (pip install -e . or python setup.py build_ext --inplace)")
     joints_clear, step_clear = compiled
     rng = np.random.default_rng(3)
@@ -655,3 +659,191 @@ def test_compiled_joint_limit_tests_equal_the_numpy_ones():
     assert answers == {(True, True), (True, False), (False, True), (False, False)}
     with pytest.raises(ValueError):
         joints_clear(np.zeros(n + 6), upper, lower, 0.0)
+
+
+def test_ik_without_the_compiled_limit_tests_solves_every_step_with_the_limits(monkeypatch):
+    from wholebody.body import ik as ik_module
+    from wholebody.body.model import load_robot_model
+
+    monkeypatch.setattr(ik_module, "_limit_tests", lambda: None)
+    model = load_robot_model()
+    q0 = _grippers_inside(model, model.half_sitting, 0.01)
+    ik, ref = _ik_pair(model, q0)
+    target = model.com(q0) + np.array([0.0, 0.02, -0.005])
+    for x in (ik, ref):
+        x.set_targets(com_in_world_m=target)
+    for _ in range(10):
+        assert np.array_equal(ik.solve(1), ref.solve(1))
+    assert (ik.limit_solves, ik.limit_resolves) == (10, 0)
+
+
+def _inner_loop_kernel_inputs(rng, n):
+    """Random inputs of the inner loop's observe / integrate, a few NaN and inf among them."""
+    for i in range(n):
+        x = rng.normal(0.0, 0.1, 14).tolist()
+        if i % 23 == 0:
+            x[int(rng.integers(0, 14))] = (math.nan, math.inf, -math.inf)[i % 3]
+        yield x
+
+
+def test_compiled_inner_loop_kernels_equal_the_python_code():
+    """The compiled momentum observer and commanded-CoM integration (sixth speed pass,
+    ``_inner_loop_kernels.pyx``) give the Python functions' floats (==, NaN = NaN), every observer
+    order per axis and with the ZMP servo on and off."""
+    compiled = pytest.importorskip("wholebody.control._inner_loop_kernels")
+    from wholebody.control import inner_loop
+
+    assert compiled.KERNEL_VERSION == inner_loop.KERNEL_VERSION
+    assert inner_loop._OBSERVE is compiled.observe and inner_loop._INTEGRATE is compiled.integrate
+    assert inner_loop._UNCLAMPED_STEP is compiled.unclamped_step
+
+    def same(a, b):
+        return all(x == y or (math.isnan(x) and math.isnan(y)) for x, y in zip(a, b, strict=True))
+
+    rng = np.random.default_rng(11)
+    orders = ((1, 1), (2, 2), (1, 2), (2, 1))
+    for i, x in enumerate(_inner_loop_kernel_inputs(rng, 4000)):
+        o0, o1 = orders[i % 4]
+        a0, a1 = rng.uniform(0.01, 1.0, 2).tolist()
+        args = (*x[:12], o0, o1, a0, a1, 12.96 * (1.0 + x[12]), 90.27, 1e-3)
+        assert same(compiled.observe(*args), inner_loop._observe_floats(*args))
+        servo = bool(i % 5)
+        kp0, kp1, kd0, kd1 = rng.uniform(0.0, 40.0, 4).tolist()
+        args = (*x[:8], 12.96, 1e-3, 90.27, servo, x[8], x[9], kp0, kp1, kd0, kd1)
+        assert same(compiled.integrate(*args), inner_loop._integrate_floats(*args))
+
+
+def test_compiled_unclamped_inner_loop_step_equals_the_python_code():
+    """The compiled common inner-loop step (u inside the shrunk polygon) gives the Python
+    function's floats (==, NaN = NaN) and the same None where u must be clamped: points inside,
+    outside, on an edge and NaN, observer orders 1 and 2, with and without the previous velocity."""
+    compiled = pytest.importorskip("wholebody.control._inner_loop_kernels")
+    from wholebody.control import inner_loop
+    from wholebody.gait.support_region import _edges_of
+
+    square = np.array([[0.1, 0.1], [-0.1, 0.1], [-0.1, -0.1], [0.1, -0.1]])
+    square.setflags(write=False)
+    edges = _edges_of(square)
+    rng = np.random.default_rng(13)
+    results = {"none": 0, "step": 0}
+    for i, x in enumerate(_inner_loop_kernel_inputs(rng, 4000)):
+        u0, u1 = rng.uniform(-0.13, 0.13, 2).tolist()
+        if i % 50 == 0:
+            u0 = 0.1  # on the edge x = 0.1
+        if i % 97 == 0:
+            u1 = math.nan
+        o = (1, 2)[i % 2]
+        args = (u0, u1, edges, *x[:6], bool(i % 3), *x[6:12], o, 2 if i % 4 else 1, 0.2, 0.3, *x[12:14],
+                *rng.normal(0.0, 0.1, 2).tolist(),
+                bool(i % 7), 32.0, 30.0, 2.0, 1.5, 12.96, 90.27, 1e-3)
+        got, want = compiled.unclamped_step(*args), inner_loop._unclamped_step_floats(*args)
+        if want is None:
+            assert got is None
+            results["none"] += 1
+        else:
+            assert got is not None and all(a == b or (math.isnan(a) and math.isnan(b)) for a, b in zip(got, want, strict=True))
+            results["step"] += 1
+    assert min(results.values()) > 500
+
+
+def test_unclamped_inner_loop_step_equals_the_general_step():
+    """ZmpInnerLoop.step's common path (u not clamped, no guard, no delay: sixth speed pass) gives
+    the general path's output and state (==): twin loops, one with the common path cut off, on
+    random inputs where u is sometimes clamped and the ZMP sometimes lost."""
+    from wholebody.control import inner_loop
+
+    loop, twin = (inner_loop.ZmpInnerLoop(inner_loop.InnerLoopGains(actuator_lead_s=0.01), 90.27, 3.6, 1e-3)
+                  for _ in range(2))
+    twin._unclamped_step = lambda *a: None  # the general path only
+    for lp in (loop, twin):
+        lp.set_axis_observer((2, 1), (25.0, None))
+        lp.reset(np.zeros(2), np.zeros(2))
+    square = np.array([[0.1, 0.1], [-0.1, 0.1], [-0.1, -0.1], [0.1, -0.1]])
+    rng = np.random.default_rng(14)
+    clamped = 0
+    for k in range(400):
+        p = rng.normal(0.0, 0.03, 2) if k % 37 else np.array([math.nan, math.nan])
+        c, cd, u = rng.normal(0.0, 0.02, 2), rng.normal(0.0, 0.1, 2), rng.normal(0.0, 0.06, 2)
+        a, b = (lp.step(u, p, c, cd, square, yield_to_force=bool(k % 5)) for lp in (loop, twin))
+        clamped += b.saturated
+        for name in ("com_cmd_in_world_m", "com_vel_cmd_in_world_mps", "zmp_cmd_in_world_m", "force_hat_in_world_n"):
+            assert np.array_equal(getattr(a, name), getattr(b, name)), name
+        assert (a.saturated, a.guard_active, a.capturing) == (b.saturated, b.guard_active, b.capturing)
+        for name in ("c_cmd", "cd_cmd", "f_hat", "_f_stage", "_cd_prev"):
+            assert np.array_equal(getattr(loop, name), getattr(twin, name)), name
+        assert loop._time_s == twin._time_s
+    assert 50 < clamped < 350
+
+
+def test_inner_loop_without_the_compiled_kernels_gives_the_same_run(monkeypatch):
+    """The inner loop on its Python functions (the extension missing or stale) against the
+    compiled ones: the same commanded CoM, velocity and f_hat, step by step (==), with the
+    second-order observer on one axis and a few NaN ZMPs."""
+    pytest.importorskip("wholebody.control._inner_loop_kernels")
+    from wholebody.control import inner_loop
+
+    def run():
+        rng = np.random.default_rng(12)
+        loop = inner_loop.ZmpInnerLoop(inner_loop.InnerLoopGains(), 90.27, 3.6, 1e-3)
+        loop.set_axis_observer((1, 2), (None, 20.0))
+        loop.reset(np.zeros(2), np.zeros(2))
+        square = np.array([[0.1, 0.1], [-0.1, 0.1], [-0.1, -0.1], [0.1, -0.1]])
+        rows = []
+        for k in range(300):
+            p = rng.normal(0.0, 0.03, 2) if k % 37 else np.array([math.nan, math.nan])
+            c, cd, u = rng.normal(0.0, 0.02, 2), rng.normal(0.0, 0.1, 2), rng.normal(0.0, 0.03, 2)
+            out = loop.step(u, p, c, cd, square, yield_to_force=bool(k % 7))
+            rows.append(np.concatenate([out.com_cmd_in_world_m, out.com_vel_cmd_in_world_mps,
+                                        out.force_hat_in_world_n, loop._f_stage]))
+        return np.array(rows)
+
+    fast = run()
+    monkeypatch.setattr(inner_loop, "_OBSERVE", inner_loop._observe_floats)
+    monkeypatch.setattr(inner_loop, "_INTEGRATE", inner_loop._integrate_floats)
+    monkeypatch.setattr(inner_loop, "_UNCLAMPED_STEP", inner_loop._unclamped_step_floats)
+    slow = run()
+    assert np.array_equal(fast, slow) and np.any(fast[:, 4:] != 0.0)
+
+
+def test_a_stale_compiled_inner_loop_is_not_used(monkeypatch):
+    """A compiled inner loop of another KERNEL_VERSION (or none): the Python functions run."""
+    import sys
+    import types
+
+    from wholebody.control import inner_loop
+
+    monkeypatch.setitem(sys.modules, "wholebody.control._inner_loop_kernels",
+                        types.SimpleNamespace(KERNEL_VERSION=-1, observe=None, integrate=None,
+                                              unclamped_step=None))
+    python = (inner_loop._observe_floats, inner_loop._integrate_floats, inner_loop._unclamped_step_floats)
+    assert inner_loop._kernels() == python
+    monkeypatch.setitem(sys.modules, "wholebody.control._inner_loop_kernels", None)  # import fails
+    assert inner_loop._kernels() == python
+
+
+def test_compiled_inside_margin_equals_the_python_signed_margin():
+    """The compiled inside test of signed_margin (sixth speed pass, ``gait/_support_margin.pyx``)
+    gives ``_signed_margin_edges``' value (==) wherever it answers, None exactly where the point is
+    outside or NaN (then the Python code answers); and signed_margin itself equals the plain
+    polygon code on a read-only polygon with and without the kernel."""
+    compiled = pytest.importorskip("wholebody.gait._support_margin")
+    from wholebody.gait import support_region as sr
+
+    assert sr._INSIDE_MARGIN is compiled.inside_margin and compiled.KERNEL_VERSION == sr.KERNEL_VERSION
+    rng = np.random.default_rng(15)
+    answered = outside = 0
+    for _ in range(100):
+        poly = sr.convex_hull(rng.uniform(-0.2, 0.2, (8, 2)))
+        poly.setflags(write=False)
+        edges = sr._edges_of(poly)
+        for px, py in rng.uniform(-0.25, 0.25, (40, 2)).tolist() + [(math.nan, 0.0), (0.0, math.inf)]:
+            got, want = compiled.inside_margin(px, py, edges), sr._signed_margin_edges(px, py, edges)
+            if got is None:
+                assert math.isnan(want) or want < 0.0 or math.isinf(py)
+                outside += 1
+            else:
+                assert got == want and want >= 0.0
+                answered += 1
+            plain = sr._signed_margin(px, py, poly.tolist())
+            assert sr.signed_margin((px, py), poly) == plain or (math.isnan(plain) and math.isnan(sr.signed_margin((px, py), poly)))
+    assert answered > 500 and outside > 500
