@@ -13,6 +13,25 @@ TRANSIENT_S = 0.05
 """The touchdown transient left out of the 'clean' commanded-vs-measured RMS (s after contact)."""
 
 
+def moved_push_run(scenario: str, engine: str, push_start_s: float | None, duration_s: float | None = None,
+                   controller_options: dict | None = None):
+    """The library ``scenario`` on ``engine`` with its (first) push moved to ``push_start_s`` (None:
+    as written), its duration replaced by ``duration_s`` and ``controller_options`` merged into its
+    own (None: as written); returns the runner's result and the push's start (s)."""
+    from wholebody.scenario.loader import load_scenario
+    from wholebody.scenario.runner import run_scenario
+    from wholebody.scenario.schema import scenario_to_dict, validate_scenario, with_engine
+
+    data = scenario_to_dict(load_scenario(LIBRARY / f"{scenario}.yaml"))
+    if push_start_s is not None:
+        data["pushes"][0]["start_s"] = float(push_start_s)
+    if duration_s is not None:
+        data["duration_s"] = float(duration_s)
+    if controller_options:
+        data["controller_options"] = {**(data.get("controller_options") or {}), **controller_options}
+    return run_scenario(with_engine(validate_scenario(data), engine)), float(data["pushes"][0]["start_s"])
+
+
 def push_timing_run(scenario: str, engine: str, push_start_s: float | None, duration_s: float | None = None) -> dict:
     """One walk run with its (first) push moved to ``push_start_s`` (None: as written), for the
     scenario's duration (or ``duration_s``; the walk's reference depends on the run's duration, so
@@ -20,17 +39,7 @@ def push_timing_run(scenario: str, engine: str, push_start_s: float | None, dura
     swing foot nearest before or inside the push (s), the summary's peak y / sigma_y and its time,
     the commanded-vs-measured ZMP RMS during the push (x, y) and the same RMS with the first
     ``TRANSIENT_S`` after every touchdown inside the push left out."""
-    from wholebody.scenario.loader import load_scenario
-    from wholebody.scenario.runner import run_scenario
-    from wholebody.scenario.schema import scenario_to_dict, validate_scenario, with_engine
-
-    data = scenario_to_dict(load_scenario(LIBRARY / f"{scenario}.yaml"))
-    push = data["pushes"][0]
-    if push_start_s is not None:
-        push["start_s"] = float(push_start_s)
-    if duration_s is not None:
-        data["duration_s"] = float(duration_s)
-    result = run_scenario(with_engine(validate_scenario(data), engine))
+    result, start_s = moved_push_run(scenario, engine, push_start_s, duration_s)
     ts, s = result.timeseries, result.summary
     t = ts["time_s"]
     pushed = np.any(ts["push_force_n"] != 0.0, axis=1)
@@ -46,7 +55,7 @@ def push_timing_run(scenario: str, engine: str, push_start_s: float | None, dura
     kp = int(np.nanargmax(np.abs(ey)))
     return {"median_peak_y_sigma": float(np.nanmax(np.abs(running_median(ey)))) / s["zmp"]["y"]["sigma_m"],
             "min_margin_mm": 1e3 * float(np.nanmin(ts["support_margin_m"])),
-            "engine": engine, "push_start_s": float(push["start_s"]), "touchdown_s": float(t[td]) if td >= 0 else float("nan"),
+            "engine": engine, "push_start_s": start_s, "touchdown_s": float(t[td]) if td >= 0 else float("nan"),
             "fell": bool(s["fell"]), "peak_y_sigma": s["zmp"]["y"]["peak_error_m"] / s["zmp"]["y"]["sigma_m"],
             "peak_y_time_s": float(t[kp]),
             "cmd_rms_mm": 1e3 * np.sqrt(np.mean(d[pushed] ** 2, axis=0)),
