@@ -189,6 +189,7 @@ class ContactStage:
         """Start a foot's release (``distribution_release_m``) once its share limit is 0 and its
         measured normal force below the threshold, or at its planned lift-off at the latest."""
         cfg = self.config.distribution
+        self._liftoff_tables(ref)
         for side in SIDES:
             nxt = int(self._liftoff[side][kk])
             started = self._release_start.get(side)
@@ -205,7 +206,7 @@ class ContactStage:
     def _release_m(self, side: str, k: int, ref: Any) -> float:
         """The release raise of the ``side`` sole at sample k (:func:`.wrench_distribution.release_height_m`)."""
         kk = min(k, ref.n - 1)
-        self._share_limits(kk, ref)  # builds the per-sample lift-off tables for this reference
+        self._liftoff_tables(ref)
         nxt = int(self._liftoff[side][kk])
         last = int(self._last_liftoff[side][kk])
         started = self._release_start.get(side)
@@ -221,9 +222,10 @@ class ContactStage:
             last_s = last * self.dt_s
         return release_height_m(kk * self.dt_s, started[1] * self.dt_s, last_s, self.config.distribution)
 
-    def _share_limits(self, kk: int, ref: Any) -> dict:
-        """The distribution's share limits at sample kk (ramps before each planned lift-off)."""
-        if self._liftoff_ref is not ref:  # per side, per sample: the next planned lift-off sample (-1: none)
+    def _liftoff_tables(self, ref: Any) -> None:
+        """Per side, per sample of ``ref``: the next planned lift-off sample (``_liftoff``) and the
+        last one (``_last_liftoff``), -1 for none; built once per reference."""
+        if self._liftoff_ref is not ref:
             self._liftoff_ref, self._liftoff, self._last_liftoff = ref, {}, {}
             for side in SIDES:
                 c = np.asarray(ref.in_contact[side], dtype=bool)
@@ -241,6 +243,10 @@ class ContactStage:
                         j = i
                     prev[i] = j
                 self._last_liftoff[side] = prev
+
+    def _share_limits(self, kk: int, ref: Any) -> dict:
+        """The distribution's share limits at sample kk (ramps before each planned lift-off)."""
+        self._liftoff_tables(ref)
         contact = {s: bool(ref.in_contact[s][kk]) for s in SIDES}
         lo = {s: (None if self._liftoff[s][kk] < 0 else self._liftoff[s][kk] * self.dt_s) for s in SIDES}
         return share_limits(kk * self.dt_s, lo, contact, self.config.distribution)
