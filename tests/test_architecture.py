@@ -13,7 +13,7 @@ import pytest
 PACKAGE = Path(__file__).resolve().parent.parent / "wholebody"
 
 STAGES = [
-    "exceptions", "code_version", "yaml_numbers", "params", "lipm", "synthesis", "disturbances", "gait",
+    "exceptions", "compiled", "code_version", "yaml_numbers", "params", "lipm", "synthesis", "disturbances", "gait",
     "control", "body", "sim", "sensing", "scenario", "record", "analysis", "reproduce", "campaign", "report", "cli",
 ]
 """Stages in data-path order (top-level modules and subpackages of wholebody)."""

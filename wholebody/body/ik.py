@@ -27,6 +27,7 @@ from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
+from ..compiled import load_kernel
 from ..exceptions import DependencyError, RobotModelError
 from .assets import placo_urdf_path
 
@@ -61,13 +62,8 @@ def _limit_tests() -> tuple[Any, Any] | None:
     """The compiled limit tests (setup.py builds them), or None when they are missing or stale:
     then every step is solved with the limits (the two numpy tests cost more than the solve they
     save, docs/engines.md; they stay the reference of what the compiled ones compute)."""
-    import importlib
-
-    try:
-        compiled = importlib.import_module(f"{__package__}._joint_limits")
-    except ImportError:
-        compiled = None
-    if compiled is not None and getattr(compiled, "KERNEL_VERSION", None) == KERNEL_VERSION:
+    compiled = load_kernel(__package__, "_joint_limits", KERNEL_VERSION)
+    if compiled is not None:
         return compiled.joints_clear, compiled.step_clear
     return None
 

@@ -38,6 +38,7 @@ from typing import Any
 
 import numpy as np
 
+from ..compiled import load_kernel
 from ..exceptions import ParameterError
 from ..gait import support_region as polygon
 from .fast_init import fast_init
@@ -500,13 +501,8 @@ KERNEL_VERSION = 2
 def _kernels() -> tuple[Any, Any, Any]:
     """(observe, integrate, unclamped_step): the compiled ones (setup.py builds them), or the Python functions
     above when they are missing or stale (the same numbers)."""
-    import importlib
-
-    try:
-        compiled = importlib.import_module(f"{__package__}._inner_loop_kernels")
-    except ImportError:
-        compiled = None
-    if compiled is not None and getattr(compiled, "KERNEL_VERSION", None) == KERNEL_VERSION:
+    compiled = load_kernel(__package__, "_inner_loop_kernels", KERNEL_VERSION)
+    if compiled is not None:
         return compiled.observe, compiled.integrate, compiled.unclamped_step
     return _observe_floats, _integrate_floats, _unclamped_step_floats
 

@@ -13,6 +13,7 @@ from typing import Any
 
 import numpy as np
 
+from ..compiled import load_kernel
 from ..exceptions import ParameterError
 
 
@@ -79,13 +80,8 @@ KERNEL_VERSION = 1
 def _inside_margin_kernel() -> Any:
     """The compiled inside test (setup.py builds it), or None when missing or stale: then
     :func:`_signed_margin_edges` alone answers (the same numbers)."""
-    import importlib
-
-    try:
-        compiled = importlib.import_module(f"{__package__}._support_margin")
-    except ImportError:
-        return None
-    return compiled.inside_margin if getattr(compiled, "KERNEL_VERSION", None) == KERNEL_VERSION else None
+    compiled = load_kernel(__package__, "_support_margin", KERNEL_VERSION)
+    return None if compiled is None else compiled.inside_margin
 
 
 _INSIDE_MARGIN = _inside_margin_kernel()

@@ -28,6 +28,7 @@ from typing import TYPE_CHECKING, Any, Iterator, Sequence
 
 import numpy as np
 
+from ..compiled import load_kernel
 from ..exceptions import RobotModelError
 from .mujoco_model import SIDES, MuJoCoSettings, _mujoco, build_talos_spec
 
@@ -41,13 +42,7 @@ KERNEL_VERSION = 2
 def _compiled_readout() -> Any:
     """The compiled contact sums (setup.py builds them), or None: not built, or built from an
     older source (then the Python code runs; the numbers are the same)."""
-    import importlib
-
-    try:
-        _mujoco_readout = importlib.import_module(f"{__package__}._mujoco_readout")
-    except ImportError:
-        return None
-    return _mujoco_readout if getattr(_mujoco_readout, "KERNEL_VERSION", None) == KERNEL_VERSION else None
+    return load_kernel(__package__, "_mujoco_readout", KERNEL_VERSION)
 
 
 class MuJoCoBackend:
