@@ -173,7 +173,7 @@ class TrackingController:
         self._delay_schedule = options.pop("delay_schedule", True)
         self._design_delay_ms = options.pop("design_delay_ms", None)
         self._schedule_gain_scale = float(options.pop("schedule_gain_scale", 1.0))
-        # its per-engine standing push settings (:data:`~.delay_schedule.STANDING_PUSH_SETTINGS`)
+        # its per-engine standing push settings (each backend's ``standing_push_settings``, :mod:`.delay_schedule`)
         self._push_schedule = options.pop("push_schedule", True)
         if not self._schedule_gain_scale >= 0.0:
             raise ParameterError("controller_options.schedule_gain_scale", "must be >= 0")
@@ -356,13 +356,12 @@ class TrackingController:
         return None if ref is None else {side: ref.in_contact[side] for side in ("left", "right")}
 
     def _maybe_step(self, k: int, c: np.ndarray, cd: np.ndarray, planned: np.ndarray,
-                    floats: tuple[float, float, float, float] | None = None):
+                    floats: tuple[float, float, float, float]):
         """Insert a capture step once the measured DCM is within ``capture_step_trigger_m`` of the
         front or back edge of the planned support polygon (the ankles alone cannot capture it);
         returns the (possibly new) reference."""
         ref, opt, w = self._reference, self._step, self._omega0
-        # c[0], c[1], cd[0], cd[1] as floats (the caller's, when given)
-        c0, c1, cd0, cd1 = floats if floats is not None else (*c[:2].tolist(), *cd[:2].tolist())
+        c0, c1, cd0, cd1 = floats  # c[0], c[1], cd[0], cd[1] as floats (step already has them)
         hull = self._inner.hull(planned)
         # xi = c + c_dot / omega0 on floats first (every standing step), as an array once it steps
         if support_region.signed_margin((c0 + cd0 / w, c1 + cd1 / w), hull) >= opt.capture_step_trigger_m:

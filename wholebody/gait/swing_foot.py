@@ -49,8 +49,6 @@ def swing_positions(start_m: np.ndarray, end_m: np.ndarray, step_height_m: float
     return out
 
 
-
-
 def soft_landing(positions_m: np.ndarray, end_m: np.ndarray, duration_s: float, landing_height_m: float,
                  landing_speed_mps: float, liftoff_height_m: float = 0.0, liftoff_speed_mps: float = 0.0) -> np.ndarray:
     """A swing's sole positions (n, 3), sampled at tau = i / n of ``duration_s`` and ending at
