@@ -5,18 +5,13 @@ second method on the same run: the ankle F/T floor forces and MuJoCo's own sole 
 
 from __future__ import annotations
 
-import importlib.util
-from pathlib import Path
-
 import pytest
 
 pytest.importorskip("mujoco")
 
-SCRIPT = Path(__file__).resolve().parent.parent / "scripts" / "contact_crosscheck.py"
-
 
 @pytest.mark.physics
-def test_capture_step_contact_fields_agree_with_ft_and_mujoco_kinematics():
+def test_capture_step_contact_fields_agree_with_ft_and_mujoco_kinematics(load_script):
     """The 500 N capture step cut to 1.5 s by `shorten` (push at 0.3 s, step, landing with slip):
     both methods give the same internal force (1 % + 0.5 N), slip (0.05 mm: the sole series is one step ahead of the
     forces, the touching-down foot moves ~0.04 mm in that step) and friction ratio (0.005);
@@ -26,9 +21,7 @@ def test_capture_step_contact_fields_agree_with_ft_and_mujoco_kinematics():
     from wholebody.scenario.loader import load_scenario
     from wholebody.scenario.schema import with_engine
 
-    spec = importlib.util.spec_from_file_location("contact_crosscheck", SCRIPT)
-    mod = importlib.util.module_from_spec(spec)
-    spec.loader.exec_module(mod)
+    mod = load_script("contact_crosscheck")
     sc = shorten(load_scenario(mod.LIBRARY / "stand_push_x_capture_step.yaml"), 1.5)
     r = mod.crosscheck(with_engine(sc, "mujoco"))
     assert not r["fell"]

@@ -5,24 +5,17 @@ PyBullet (scripts/hinf_engine_gap.py)."""
 
 from __future__ import annotations
 
-import importlib.util
-from pathlib import Path
-
 import pytest
 
 pytest.importorskip("mujoco")
 
-SCRIPT = Path(__file__).resolve().parent.parent / "scripts" / "hinf_engine_gap.py"
-
 
 @pytest.mark.physics
-def test_hinf1_x_gap_is_the_mujoco_servo_impedance():
+def test_hinf1_x_gap_is_the_mujoco_servo_impedance(load_script):
     """hinf1, 50 N x 0.1 s x push, 1.5 s: same push-balancing ZMP on both engines (within 5 mm);
     MuJoCo default chatters (> 5 mm RMS above 20 Hz before the push, peak > 1.5x PyBullet's),
     MuJoCo kv 500 does not (< 0.5 mm) and its peak is within 5 % of PyBullet's."""
-    spec = importlib.util.spec_from_file_location("hinf_engine_gap", SCRIPT)
-    mod = importlib.util.module_from_spec(spec)
-    spec.loader.exec_module(mod)
+    mod = load_script("hinf_engine_gap")
     pb = mod.measure("hinf1", "pybullet")
     mj = mod.measure("hinf1", "mujoco")
     soft = mod.measure("hinf1", "mujoco", mod.MUJOCO_VARIANTS["kv 500"])

@@ -3,7 +3,6 @@ built on small synthetic campaign stores whose peaks are known (no simulation)."
 
 from __future__ import annotations
 
-import importlib.util
 import io
 import sys
 from contextlib import redirect_stdout
@@ -14,17 +13,13 @@ import pytest
 
 from wholebody.campaign.store import ResultStore, read_results
 
-SCRIPT = Path(__file__).resolve().parents[1] / "scripts" / "realism_margins.py"
 SIGMA_X, SIGMA_Y = 0.095, 0.055
 WC = {ax: [{"start_s": 0.5, "axis": ax, "energy_gamma": 0.9, "profile": "worst_case"}] for ax in "xy"}
 
 
 @pytest.fixture(scope="module")
-def rm():
-    spec = importlib.util.spec_from_file_location("realism_margins", SCRIPT)
-    mod = importlib.util.module_from_spec(spec)
-    spec.loader.exec_module(mod)
-    return mod
+def rm(load_script):
+    return load_script("realism_margins")
 
 
 def _summary(engine: str, peak_x: float, peak_y: float, *, fell: bool = False, left: bool = False,
@@ -193,10 +188,8 @@ def test_target_seed_campaigns_hold_the_target_scenarios():
             assert case_id(scenario_to_dict(validate_scenario(data))) in ids
 
 
-def test_peak_split_on_a_synthetic_series():
-    spec = importlib.util.spec_from_file_location("realism_peak_split", SCRIPT.parent / "realism_peak_split.py")
-    mod = importlib.util.module_from_spec(spec)
-    spec.loader.exec_module(mod)
+def test_peak_split_on_a_synthetic_series(load_script):
+    mod = load_script("realism_peak_split")
     n = 2000
     t = np.arange(n) * 0.001
     mu = np.zeros(n)

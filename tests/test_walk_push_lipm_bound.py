@@ -4,20 +4,13 @@ above the issue's 0.5 sigma_y target, by three computations that must agree."""
 
 from __future__ import annotations
 
-import importlib.util
-from pathlib import Path
-
 import numpy as np
 import pytest
 
-SCRIPT = Path(__file__).resolve().parent.parent / "scripts" / "walk_push_lipm_bound.py"
-
 
 @pytest.fixture(scope="module")
-def bound():
-    spec = importlib.util.spec_from_file_location("walk_push_lipm_bound", SCRIPT)
-    mod = importlib.util.module_from_spec(spec)
-    spec.loader.exec_module(mod)
+def bound(load_script):
+    mod = load_script("walk_push_lipm_bound")
     return mod.lipm_walk_push()
 
 

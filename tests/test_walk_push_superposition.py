@@ -4,21 +4,13 @@ synthetic signals whose answer is known by hand."""
 
 from __future__ import annotations
 
-import importlib.util
-from pathlib import Path
-
 import numpy as np
 import pytest
 
-SCRIPT = Path(__file__).resolve().parent.parent / "scripts" / "walk_push_superposition.py"
-
 
 @pytest.fixture(scope="module")
-def superposed_peak():
-    spec = importlib.util.spec_from_file_location("walk_push_superposition", SCRIPT)
-    mod = importlib.util.module_from_spec(spec)
-    spec.loader.exec_module(mod)
-    return mod.superposed_peak
+def superposed_peak(load_script):
+    return load_script("walk_push_superposition").superposed_peak
 
 
 def test_peaks_add_when_aligned_and_not_when_apart(superposed_peak):

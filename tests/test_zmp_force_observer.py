@@ -97,15 +97,9 @@ def test_the_force_lead_shortens_the_rectangle_error_under_3ms_of_delay():
     assert default < 2.6e-3 and default < 0.8 * base
 
 
-def test_the_identification_recovers_a_known_step_response():
+def test_the_identification_recovers_a_known_step_response(load_script):
     # scripts/zmp_force_model_id.py's least squares on a plant with a known answer to the CoM target
-    import importlib.util
-    from pathlib import Path
-
-    path = Path(__file__).resolve().parent.parent / "scripts" / "zmp_force_model_id.py"
-    spec = importlib.util.spec_from_file_location("zmp_force_model_id", path)
-    mod = importlib.util.module_from_spec(spec)
-    spec.loader.exec_module(mod)
+    mod = load_script("zmp_force_model_id")
     n, taps = 1600, 30
     rng = np.random.default_rng(2)
     ct = np.zeros((n, 3))
