@@ -554,15 +554,20 @@ def _grippers_inside(model, q0, rad):
     return q
 
 
-@pytest.mark.parametrize("tests", ["compiled", "numpy"])  # numpy: the reference tests in the same logic
-def test_ik_without_active_limits_equals_the_solve_with_limits(tests, monkeypatch):
+@pytest.fixture(params=["compiled", "numpy"])  # numpy: the reference tests in the same logic
+def ik_limit_tests(request, monkeypatch):
+    """The IK's joint-limit tests: the compiled ones (skipped when not built) or the numpy reference."""
     from wholebody.body import ik as ik_module
-    from wholebody.body.model import load_robot_model
 
-    if tests == "numpy":
+    if request.param == "numpy":
         monkeypatch.setattr(ik_module, "_limit_tests", lambda: (ik_module._joints_clear_numpy, ik_module._step_clear_numpy))
     elif ik_module._limit_tests() is None:
         pytest.skip("the compiled joint-limit tests are not built (pip install -e . or python setup.py build_ext --inplace)")
+    return request.param
+
+
+def test_ik_without_active_limits_equals_the_solve_with_limits(ik_limit_tests):
+    from wholebody.body.model import load_robot_model
 
     model = load_robot_model()
     q0 = _grippers_inside(model, model.half_sitting, 0.01)
@@ -578,15 +583,8 @@ def test_ik_without_active_limits_equals_the_solve_with_limits(tests, monkeypatc
     assert ik.limit_solves == 0  # every step took the path without the limits
 
 
-@pytest.mark.parametrize("tests", ["compiled", "numpy"])  # numpy: the reference tests in the same logic
-def test_ik_with_a_violated_limit_solves_again_with_the_limits(tests, monkeypatch):
-    from wholebody.body import ik as ik_module
+def test_ik_with_a_violated_limit_solves_again_with_the_limits(ik_limit_tests):
     from wholebody.body.model import load_robot_model
-
-    if tests == "numpy":
-        monkeypatch.setattr(ik_module, "_limit_tests", lambda: (ik_module._joints_clear_numpy, ik_module._step_clear_numpy))
-    elif ik_module._limit_tests() is None:
-        pytest.skip("the compiled joint-limit tests are not built (pip install -e . or python setup.py build_ext --inplace)")
 
     model = load_robot_model()
     q0 = _grippers_inside(model, model.half_sitting, 1e-3)
